@@ -50,20 +50,18 @@ endif()
 
 configure_file(common/version.hpp.in ${PROJECT_BINARY_DIR}/generated/common/version.hpp @ONLY)
 
-# Headers are included by module path from the top ("model/mesh.hpp").
-include_directories(${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-
 enable_testing()
 
+# The folders in the order of their dependencies: each may use only those above it
+# (docs/architecture.md). common carries the include root, so every header is included by its
+# path from the top ("model/geometry/mesh.hpp").
 add_subdirectory(common)
-foreach(module model calibration daq db)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
-if(TL_BUILD_GUI AND EXISTS ${PROJECT_SOURCE_DIR}/ui/CMakeLists.txt)
-  add_subdirectory(ui)
-endif()
+add_subdirectory(model)
+add_subdirectory(calibration)
+add_subdirectory(daq)
+add_subdirectory(db)
+add_subdirectory(session)
+add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(bench)

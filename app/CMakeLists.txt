@@ -1,18 +1,24 @@
 # The executables: wiring only. Each cmd_*.cpp holds one subcommand and registers itself.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session/CMakeLists.txt)
-  add_subdirectory(session)
-endif()
-
-file(GLOB TL_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+set(TL_COMMAND_SOURCES
+  cmd_acquire.cpp
+  cmd_calibrate.cpp
+  cmd_db.cpp
+  cmd_devices.cpp
+  cmd_export.cpp
+  cmd_mesh.cpp
+  cmd_predict.cpp
+  cmd_record.cpp
+  cmd_reprocess.cpp
+  cmd_sweep.cpp
+)
 add_executable(tunnellab main.cpp ${TL_COMMAND_SOURCES})
-target_link_libraries(tunnellab PRIVATE tl_common CLI11::CLI11 nlohmann_json::nlohmann_json)
-foreach(lib tl_model tl_calibration tl_daq tl_db tl_session tl_ui)
-  if(TARGET ${lib})
-    target_link_libraries(tunnellab PRIVATE ${lib})
-  endif()
-endforeach()
+target_link_libraries(tunnellab PRIVATE tl_common tl_model tl_calibration tl_daq tl_db tl_session
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-if(TARGET tl_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui_main.cpp)
+if(TL_BUILD_GUI)
+  # `tunnellab plot` draws with the same Qwt figures as the window.
+  target_sources(tunnellab PRIVATE cmd_plot.cpp)
+  target_link_libraries(tunnellab PRIVATE tl_ui)
   add_executable(tunnellab-gui gui_main.cpp)
   target_link_libraries(tunnellab-gui PRIVATE tl_ui)
 endif()

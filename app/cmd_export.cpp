@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "app/command.hpp"
-#include "app/session/export_table.hpp"
+#include "session/export_table.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 

@@ -12,10 +12,10 @@
 #include "app/number_text.hpp"
 #include "app/vehicle_options.hpp"
 #include "common/error.hpp"
-#include "model/mesh_export.hpp"
-#include "model/mesh_summary.hpp"
-#include "model/panelizer.hpp"
-#include "model/vehicle_file.hpp"
+#include "model/io/mesh_export.hpp"
+#include "model/geometry/mesh_summary.hpp"
+#include "model/geometry/panelizer.hpp"
+#include "model/io/vehicle_file.hpp"
 
 namespace {
 

@@ -7,12 +7,10 @@
 #include "app/command.hpp"
 #include "common/error.hpp"
 
-#ifdef TL_UI_HAVE_DB
 #include "db/reader.hpp"
-#include "ui/figure_export.hpp"
-#include "ui/run_figures.hpp"
-#include "ui/run_source.hpp"
-#endif
+#include "ui/plots/figure_export.hpp"
+#include "ui/figures/run_figures.hpp"
+#include "ui/figures/run_source.hpp"
 
 namespace {
 
@@ -27,7 +25,6 @@ struct PlotOptions {
   int dpi = 300;
 };
 
-#ifdef TL_UI_HAVE_DB
 void run_plot(const PlotOptions& o) {
   namespace fs = std::filesystem;
   tl::ui::ensure_application();  // offscreen: no window, no display needed
@@ -64,7 +61,6 @@ void run_plot(const PlotOptions& o) {
     std::cout << path.string() << '\n';
   }
 }
-#endif
 
 void add_plot_command(CLI::App& top) {
   auto opts = std::make_shared<PlotOptions>();
@@ -100,13 +96,7 @@ void add_plot_command(CLI::App& top) {
       ->check(CLI::Range(50, 1200))
       ->capture_default_str();
   cmd->callback([opts] {
-#ifdef TL_UI_HAVE_DB
     run_plot(*opts);
-#else
-    throw tl::DeviceError(
-        "plot: this tunnellab was built without plotting (it needs Qt, Qwt and the database "
-        "module; configure with -DTL_BUILD_GUI=ON)");
-#endif
   });
 }
 

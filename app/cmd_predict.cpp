@@ -12,12 +12,12 @@
 #include "app/number_text.hpp"
 #include "app/vehicle_options.hpp"
 #include "common/error.hpp"
-#include "model/mesh_export.hpp"
-#include "model/mesh_summary.hpp"
-#include "model/panelizer.hpp"
-#include "model/prediction.hpp"
-#include "model/vehicle_file.hpp"
-#include "model/vehicle_prediction.hpp"
+#include "model/io/mesh_export.hpp"
+#include "model/geometry/mesh_summary.hpp"
+#include "model/geometry/panelizer.hpp"
+#include "model/prediction/prediction.hpp"
+#include "model/io/vehicle_file.hpp"
+#include "model/prediction/vehicle_prediction.hpp"
 
 namespace {
 

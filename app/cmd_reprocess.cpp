@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/command.hpp"
-#include "app/session/reprocess.hpp"
+#include "session/reprocess.hpp"
 #include "db/store.hpp"
 
 namespace {

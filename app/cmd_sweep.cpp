@@ -12,12 +12,12 @@
 #include "app/command.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
-#include "model/mesh_export.hpp"
-#include "model/panel_count.hpp"
-#include "model/profile.hpp"
-#include "model/sweep.hpp"
-#include "model/vehicle_file.hpp"
-#include "model/vehicle_prediction.hpp"
+#include "model/io/mesh_export.hpp"
+#include "model/geometry/panel_count.hpp"
+#include "model/geometry/profile.hpp"
+#include "model/prediction/sweep.hpp"
+#include "model/io/vehicle_file.hpp"
+#include "model/prediction/vehicle_prediction.hpp"
 
 namespace {
 

@@ -9,10 +9,8 @@
 #include <cstring>
 
 #include "common/version.hpp"
-#ifdef TL_UI_HAVE_WINDOW
-#include "ui/main_window.hpp"
-#include "ui/session_runner.hpp"
-#endif
+#include "ui/windows/main_window.hpp"
+#include "ui/windows/session_runner.hpp"
 
 namespace {
 
@@ -86,13 +84,6 @@ int main(int argc, char** argv) {
   for (const auto* o : {&db, &device, &record, &off, &shot}) cli.addOption(*o);
   cli.process(app);
 
-#ifndef TL_UI_HAVE_WINDOW
-  std::fprintf(stderr, "tunnellab-gui: built without the device and database modules.\n");
-  if (!offscreen)
-    QMessageBox::critical(nullptr, "TunnelLab",
-                          "This tunnellab-gui was built without the device and database modules.");
-  return 1;
-#else
   const QString script = cli.value(record), screenshot = cli.value(shot);
   if (!script.isEmpty() && !cli.isSet(db)) {
     std::fprintf(stderr, "tunnellab-gui: --record needs --db FILE to store the session in.\n");
@@ -159,5 +150,4 @@ int main(int argc, char** argv) {
     QTimer::singleShot(500, [&] { finish(0); });
   }
   return app.exec();
-#endif
 }

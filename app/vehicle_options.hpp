@@ -8,8 +8,8 @@
 #include <string>
 
 #include "common/error.hpp"
-#include "model/panel_count.hpp"
-#include "model/vehicle_file.hpp"
+#include "model/geometry/panel_count.hpp"
+#include "model/io/vehicle_file.hpp"
 
 namespace tl::app {
 

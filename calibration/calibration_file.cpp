@@ -11,6 +11,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/read_file.hpp"
 
 namespace tl::calibration {
 namespace {
@@ -216,11 +217,7 @@ void save_calibration(const CalibrationFile& file, const std::filesystem::path& 
 }
 
 CalibrationFile load_calibration(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the calibration file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_calibration(ss.str(), path.string());
+  return parse_calibration(read_file(path, "cannot open the calibration file"), path.string());
 }
 
 }  // namespace tl::calibration

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/read_file.hpp"
 
 namespace tl::calibration {
 namespace {
@@ -151,11 +152,7 @@ CasesTable parse_cases_csv(std::string_view text, const std::string& file_name) 
 }
 
 CasesTable read_cases_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the cases file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_cases_csv(ss.str(), path.string());
+  return parse_cases_csv(read_file(path, "cannot open the cases file"), path.string());
 }
 
 std::string format_cases_csv(const CasesTable& table) {

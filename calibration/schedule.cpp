@@ -12,6 +12,7 @@
 
 #include "common/closest_match.hpp"
 #include "common/error.hpp"
+#include "common/read_file.hpp"
 
 namespace tl::calibration {
 namespace {
@@ -180,11 +181,7 @@ Schedule parse_schedule(std::string_view toml_text, const std::string& file_name
 }
 
 Schedule load_schedule(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the schedule");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_schedule(ss.str(), path.string());
+  return parse_schedule(read_file(path, "cannot open the schedule"), path.string());
 }
 
 }  // namespace tl::calibration

@@ -16,7 +16,7 @@ if(COMEDI_FOUND)
 
   # poll + read on the device file: the other half of what the fake replaces.
   add_library(tl_daq_comedi_stream STATIC comedi_stream.cpp)
-  target_link_libraries(tl_daq_comedi_stream PUBLIC PkgConfig::COMEDI)
+  target_link_libraries(tl_daq_comedi_stream PUBLIC tl_common PkgConfig::COMEDI)
 
   target_compile_definitions(tl_daq PUBLIC TL_HAVE_COMEDI=1)
   target_link_libraries(tl_daq PUBLIC tl_daq_comedi_core tl_daq_comedi_stream PkgConfig::COMEDI)

@@ -1,35 +1,32 @@
-# tl_model: vehicle geometry (offsets, spline, panelizer) and, later, the BIEM engine.
-# Add new sources to TL_MODEL_SOURCES; one list keeps the target easy to extend.
-set(TL_MODEL_SOURCES
-  # geometry
-  inp_reader.cpp
-  list_directed.cpp
-  panel_count.cpp
-  mesh_export.cpp
-  mesh_summary.cpp
-  offsets.cpp
-  panel_frame.cpp
-  panelizer.cpp
-  placement.cpp
-  profile.cpp
-  toml_vehicle.cpp
-  vehicle.cpp
-  vehicle_file.cpp
-  # BIEM engine
-  added_mass.cpp
-  bie_system.cpp
-  coefficients.cpp
-  images.cpp
-  influence.cpp
-  prediction.cpp
-  pressure_forces.cpp
-  solver.cpp
-  surface_velocity.cpp
-  sweep.cpp
-  vehicle_prediction.cpp
+# tl_model: the vehicle's geometry, its readers and writers, and the BIEM engine.
+# geometry/ needs only common; io/ reads and writes geometry/; biem/ solves on a geometry/ mesh;
+# prediction/ runs biem/ for a vehicle at a gap and pitch.
+add_library(tl_model STATIC
+  geometry/mesh_summary.cpp
+  geometry/offsets.cpp
+  geometry/panel_count.cpp
+  geometry/panel_frame.cpp
+  geometry/panelizer.cpp
+  geometry/placement.cpp
+  geometry/profile.cpp
+  geometry/vehicle.cpp
+  io/inp_reader.cpp
+  io/list_directed.cpp
+  io/mesh_export.cpp
+  io/toml_vehicle.cpp
+  io/vehicle_file.cpp
+  biem/added_mass.cpp
+  biem/bie_system.cpp
+  biem/coefficients.cpp
+  biem/images.cpp
+  biem/influence.cpp
+  biem/pressure_forces.cpp
+  biem/solver.cpp
+  biem/surface_velocity.cpp
+  prediction/prediction.cpp
+  prediction/sweep.cpp
+  prediction/vehicle_prediction.cpp
 )
-
-add_library(tl_model STATIC ${TL_MODEL_SOURCES})
 target_link_libraries(tl_model PUBLIC tl_common Eigen3::Eigen tomlplusplus::tomlplusplus)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(tl_model PUBLIC OpenMP::OpenMP_CXX)

@@ -1,4 +1,4 @@
-# The test tree mirrors the modules; every suite runs through ctest (gtest_discover_tests).
+# The test tree mirrors the source tree; every suite runs through ctest (gtest_discover_tests).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -18,8 +18,14 @@ function(tl_add_test name)
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
-foreach(dir common model calibration daq db session ui e2e)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# The suites in the order of the tree they test; support/ is what several of them share.
+add_subdirectory(support)
+add_subdirectory(common)
+add_subdirectory(model)
+add_subdirectory(calibration)
+add_subdirectory(daq)
+add_subdirectory(db)
+add_subdirectory(session)
+add_subdirectory(ui)
+add_subdirectory(app)
+add_subdirectory(e2e)

@@ -8,11 +8,11 @@
 #include <string>
 #include <thread>
 
-#include "model/panelizer.hpp"
-#include "model/prediction.hpp"
-#include "model/profile.hpp"
-#include "model/vehicle_file.hpp"
-#include "model/vehicle_prediction.hpp"
+#include "model/geometry/panelizer.hpp"
+#include "model/prediction/prediction.hpp"
+#include "model/geometry/profile.hpp"
+#include "model/io/vehicle_file.hpp"
+#include "model/prediction/vehicle_prediction.hpp"
 
 namespace {
 

@@ -8,8 +8,5 @@ tl_add_test(calibration_tests
     test_dynamometer.cpp
     test_corrections.cpp
     test_reduction.cpp
-    test_cli.cpp
   LIBS tl_calibration
   LABELS unit)
-add_dependencies(calibration_tests tunnellab)
-target_compile_definitions(calibration_tests PRIVATE TL_TUNNELLAB="$<TARGET_FILE:tunnellab>")

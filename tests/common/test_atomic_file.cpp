@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/command.hpp"
 #include "common/atomic_file.hpp"
 
 namespace fs = std::filesystem;
@@ -20,12 +21,7 @@ struct Scratch {
   ~Scratch() { fs::remove_all(dir); }
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return tl::test::file_text(p); }
 
 }  // namespace
 

@@ -3,7 +3,7 @@
 tl_add_test(test_daq SOURCES test_point.cpp test_errors.cpp test_mock_tunnel.cpp
             test_device_factory.cpp LIBS tl_daq)
 
-if(TARGET tl_daq_comedi_core)
+if(COMEDI_FOUND)
   # The Comedi device code linked against the scripted fake instead of comedilib.
   tl_add_test(test_daq_comedi_fake SOURCES test_comedi_fake.cpp fake_comedi.cpp
               LIBS tl_daq_comedi_core)
@@ -11,10 +11,4 @@ if(TARGET tl_daq_comedi_core)
   # The real board, skipped when the machine has none.
   tl_add_test(test_daq_comedi_hardware SOURCES test_comedi_hardware.cpp LIBS tl_daq
               LABELS hardware)
-endif()
-
-# The command line from the outside (exit codes, messages, JSON).
-if(TARGET tunnellab)
-  add_test(NAME daq_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:tunnellab>)
-  set_tests_properties(daq_cli PROPERTIES LABELS unit)
 endif()

@@ -1,3 +1,4 @@
+#include "tests/support/command.hpp"
 #include "tests/db/db_fixtures.hpp"
 
 #include <unistd.h>
@@ -23,12 +24,7 @@ TempDir::~TempDir() {
   fs::remove_all(path_, ec);
 }
 
-std::string file_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
+std::string file_bytes(const fs::path& file) { return tl::test::file_text(file); }
 
 std::string file_sha256(const fs::path& file) { return sha256_hex(file_bytes(file)); }
 

@@ -1,28 +1,19 @@
-# Geometry tests (spline, readers, panelizer, summary, export) and, later, the BIEM suites.
+# model/ suites, one per sub-folder. The default BIEM suite keeps to meshes of <= ~900 panels;
+# the convergence studies are the separate heavy executable.
 tl_add_test(test_model_geometry
-  SOURCES test_spline.cpp test_panel_frame.cpp test_panelizer.cpp test_inp_reader.cpp
-          test_toml_vehicle.cpp test_mesh_export.cpp test_cmd_mesh.cpp
-  LIBS tl_model)
-if(TARGET tunnellab)
-  add_dependencies(test_model_geometry tunnellab)
-endif()
+  SOURCES geometry/test_spline.cpp geometry/test_panel_frame.cpp geometry/test_panelizer.cpp
+  LIBS tl_model tl_test_support)
+tl_add_test(test_model_io
+  SOURCES io/test_inp_reader.cpp io/test_toml_vehicle.cpp io/test_mesh_export.cpp
+  LIBS tl_model tl_test_support)
+tl_add_test(test_model_biem
+  SOURCES biem/test_influence.cpp biem/test_sphere.cpp biem/test_spheroid.cpp biem/test_wall.cpp
+          biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp
+  LIBS tl_model tl_test_support)
+tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp LIBS tl_model tl_test_support)
+tl_add_test(test_model_biem_heavy SOURCES biem/test_biem_convergence_heavy.cpp LIBS tl_model
+  LABELS heavy)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_subdirectory(fuzz)
-endif()
-
-# BIEM engine suites (their sources belong to the BIEM engineer; listed here because this
-# folder has one CMakeLists.txt). The default suite is kept to meshes of <= ~900 panels; the
-# convergence studies are the separate heavy executable.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_influence.cpp)
-  tl_add_test(test_model_biem
-    SOURCES test_influence.cpp test_sphere.cpp test_spheroid.cpp test_wall.cpp
-            test_surface_velocity.cpp test_prediction.cpp test_wall_vehicles.cpp
-            test_cmd_predict.cpp
-    LIBS tl_model nlohmann_json::nlohmann_json)
-  if(TARGET tunnellab)
-    add_dependencies(test_model_biem tunnellab)
-  endif()
-  tl_add_test(test_model_biem_heavy SOURCES test_biem_convergence_heavy.cpp LIBS tl_model
-    LABELS heavy)
+  add_subdirectory(io/fuzz)
 endif()

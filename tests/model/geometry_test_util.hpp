@@ -5,10 +5,10 @@
 #include <cmath>
 #include <vector>
 
-#include "model/mesh.hpp"
-#include "model/panel_frame.hpp"
-#include "model/placement.hpp"
-#include "model/vehicle.hpp"
+#include "model/geometry/mesh.hpp"
+#include "model/geometry/panel_frame.hpp"
+#include "model/geometry/placement.hpp"
+#include "model/geometry/vehicle.hpp"
 
 namespace tl::model::testing {
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <optional>
 
-#include "model/mesh.hpp"
+#include "model/geometry/mesh.hpp"
 
 namespace tl::model::testing {
 

@@ -9,10 +9,10 @@
 #include <optional>
 #include <string>
 
-#include "app/session/crossflow.hpp"
-#include "app/session/predictor.hpp"
-#include "app/session/script.hpp"
-#include "app/session/session.hpp"
+#include "session/crossflow.hpp"
+#include "session/predictor.hpp"
+#include "session/script.hpp"
+#include "session/session.hpp"
 #include "daq/mock_tunnel.hpp"
 #include "db/store.hpp"
 

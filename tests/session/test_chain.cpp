@@ -6,14 +6,15 @@
 #include <fstream>
 #include <iterator>
 
-#include "app/session/crossflow.hpp"
-#include "app/session/export_table.hpp"
-#include "app/session/script.hpp"
-#include "app/session/session.hpp"
+#include "session/crossflow.hpp"
+#include "session/export_table.hpp"
+#include "session/script.hpp"
+#include "session/session.hpp"
 #include "common/error.hpp"
 #include "daq/mock_tunnel.hpp"
 #include "db/store.hpp"
-#include "model/vehicle_file.hpp"
+#include "model/io/vehicle_file.hpp"
+#include "common/read_file.hpp"
 #include "tests/session/session_fixtures.hpp"
 
 using namespace tl;
@@ -154,11 +155,7 @@ TEST_F(Chain, ARunUsesACalibrationFileStoredOnceAndRefusesATamperedOne) {
   EXPECT_EQ(store.run(b.id)->calibration_id, store.calibrations()[0].id);
 
   // A file edited by hand (one digit of C) fails its checksum: refused, nothing stored.
-  std::string text;
-  {
-    std::ifstream in(dir / "cal.json");
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  std::string text = tl::read_file(dir / "cal.json");
   const auto at = text.find_first_of("123456789", text.find("\"C\""));
   ASSERT_NE(at, std::string::npos);
   text[at] = text[at] == '9' ? '8' : static_cast<char>(text[at] + 1);

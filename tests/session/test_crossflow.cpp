@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "app/session/crossflow.hpp"
-#include "model/profile.hpp"
+#include "session/crossflow.hpp"
+#include "model/geometry/profile.hpp"
 
 namespace {
 

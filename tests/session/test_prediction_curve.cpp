@@ -3,12 +3,12 @@
 
 #include <cmath>
 
-#include "app/session/predictor.hpp"
-#include "app/session/session.hpp"
+#include "session/predictor.hpp"
+#include "session/session.hpp"
 #include "common/error.hpp"
 #include "daq/mock_tunnel.hpp"
 #include "db/reader.hpp"
-#include "model/vehicle_file.hpp"
+#include "model/io/vehicle_file.hpp"
 #include "tests/session/session_fixtures.hpp"
 
 using namespace tl;

@@ -3,13 +3,13 @@
 
 #include <cmath>
 
-#include "app/session/export_table.hpp"
-#include "app/session/reprocess.hpp"
-#include "app/session/session.hpp"
+#include "session/export_table.hpp"
+#include "session/reprocess.hpp"
+#include "session/session.hpp"
 #include "common/error.hpp"
 #include "daq/mock_tunnel.hpp"
 #include "db/store.hpp"
-#include "model/vehicle_file.hpp"
+#include "model/io/vehicle_file.hpp"
 #include "tests/session/session_fixtures.hpp"
 
 using namespace tl;

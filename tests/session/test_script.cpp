@@ -1,7 +1,7 @@
 // Session scripts: what a correct script means, and what a tired user's mistakes are told.
 #include <gtest/gtest.h>
 
-#include "app/session/script.hpp"
+#include "session/script.hpp"
 #include "common/error.hpp"
 
 using tl::session::parse_session_script;

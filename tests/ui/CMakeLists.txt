@@ -1,23 +1,16 @@
-# The UI's tests: only when the UI is built (TL_BUILD_GUI=ON); everything runs offscreen.
-if(NOT TARGET tl_ui)
+# The UI's tests, one suite per sub-folder of ui/; everything runs offscreen.
+if(NOT TL_BUILD_GUI)
   return()
 endif()
+find_package(Qt5 REQUIRED COMPONENTS Test)
 
-tl_add_test(test_ui_figure SOURCES test_coefficient_figure.cpp test_figure_render.cpp
-  test_run_figures.cpp test_number_format.cpp test_live_channel_plot.cpp LIBS tl_ui)
+# A stored run for the window and `tunnellab plot` (tests/app) to show.
+add_library(tl_ui_run_fixture STATIC run_fixture.cpp)
+target_link_libraries(tl_ui_run_fixture PUBLIC tl_db)
 
-if(TARGET tl_db)
-  tl_add_test(test_ui_plot_command SOURCES test_plot_command.cpp run_fixture.cpp LIBS tl_ui tl_db)
-  add_dependencies(test_ui_plot_command tunnellab)
-endif()
-
-if(TARGET tl_db AND TARGET tl_daq)
-  find_package(Qt5 REQUIRED COMPONENTS Test)
-  tl_add_test(test_ui_main_window SOURCES test_main_window.cpp run_fixture.cpp
-    LIBS tl_ui tl_db tl_daq Qt5::Test)
-endif()
-
-# The GUI driving tl::session (app/ is configured before tests/, so the target exists here).
-if(TARGET tl_session)
-  tl_add_test(test_ui_session SOURCES test_calibration_wizard.cpp LIBS tl_ui tl_session Qt5::Test)
-endif()
+tl_add_test(test_ui_figures SOURCES figures/test_coefficient_figure.cpp figures/test_run_figures.cpp
+  figures/test_number_format.cpp LIBS tl_figures)
+tl_add_test(test_ui_plots SOURCES plots/test_figure_render.cpp plots/test_live_channel_plot.cpp
+  LIBS tl_ui)
+tl_add_test(test_ui_windows SOURCES windows/test_main_window.cpp windows/test_calibration_wizard.cpp
+  LIBS tl_ui tl_ui_run_fixture Qt5::Test)

@@ -1,5 +1,5 @@
 // Writes the fixture database through the db module's Store, as a recorder would.
-#include "run_fixture.hpp"
+#include "tests/ui/run_fixture.hpp"
 
 #include <cmath>
 #include <numbers>

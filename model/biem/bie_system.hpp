@@ -1,0 +1,44 @@
+// The discrete boundary-integral equation (thesis eqs 2.15-2.18) for the perturbation potential.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/biem/influence.hpp"
+#include "model/geometry/mesh.hpp"
+
+namespace tl::model {
+
+// Green's third identity with an interior potential of zero, collocated at panel centroids:
+//   2π φ_i − Σ_j φ_j D_ij = − Σ_j σ_j S_ij,   σ_j = ∂φ/∂n on panel j,
+// D_ij and S_ij the dipole and source potentials of panel j (plus its wall image) at centroid i.
+// The right-hand sides are formed during assembly, so the source matrix is never stored.
+struct BieSystem {
+  Eigen::MatrixXd matrix;  // N x N: 2π I − D
+  Eigen::MatrixXd rhs;     // N x m: − S σ for each column of the given σ
+};
+
+struct AssemblyOptions {
+  // Use the point source/dipole approximation beyond this many panel radii (0 = exact
+  // everywhere). tests/model/test_influence.cpp measures the error of the default it may take.
+  double far_field_ratio = 0.0;
+};
+
+// The flat panels of a mesh, in mesh order.
+std::vector<FlatPanel> flat_panels(const Mesh& mesh);
+
+// Assembles the matrix and one right-hand side per column of `sigma` (N x m normal velocities).
+// With mesh.wall_height set, every panel's wall image is included.
+BieSystem assemble(const Mesh& mesh, const Eigen::MatrixXd& sigma,
+                   const AssemblyOptions& options = {});
+
+// The perturbation potential at a field point p in the fluid (4π φ(p) = Σ φ_j D_j(p) − Σ σ_j
+// S_j(p), images included), and its gradient: the perturbation velocity there.
+double field_potential(const Mesh& mesh, const std::vector<FlatPanel>& panels,
+                       const Eigen::VectorXd& phi, const Eigen::VectorXd& sigma,
+                       const Eigen::Vector3d& p);
+Eigen::Vector3d field_velocity(const Mesh& mesh, const std::vector<FlatPanel>& panels,
+                               const Eigen::VectorXd& phi, const Eigen::VectorXd& sigma,
+                               const Eigen::Vector3d& p);
+
+}  // namespace tl::model

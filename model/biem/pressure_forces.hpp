@@ -1,0 +1,21 @@
+// Pressure from Bernoulli and its integration into a force and a moment (thesis §3.5, Appendix C).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "model/geometry/mesh.hpp"
+
+namespace tl::model {
+
+struct PressureLoads {
+  Eigen::VectorXd cp;      // per panel, 1 − |V|²/U²
+  Eigen::Vector3d force;   // N: F = −Σ p n A, p = ½ ρ U² Cp
+  Eigen::Vector3d moment;  // N·m about mesh.pivot: M = −Σ p (r × n) A
+};
+
+PressureLoads pressure_loads(const Mesh& mesh, const std::vector<Eigen::Vector3d>& velocity,
+                             double speed, double density);
+
+}  // namespace tl::model

@@ -1,0 +1,169 @@
+// predict(): mesh + flow → potential, surface velocity, pressure, loads, coefficients, added mass.
+#include "model/prediction/prediction.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "model/biem/added_mass.hpp"
+#include "model/biem/pressure_forces.hpp"
+#include "model/biem/surface_velocity.hpp"
+
+namespace tl::model {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+
+std::string gigabytes(double bytes) {
+  char buf[32];
+  const double gb = bytes / 1e9;
+  std::snprintf(buf, sizeof buf, gb >= 10.0 ? "%.0f GB" : gb >= 1.0 ? "%.1f GB" : "%.2g GB", gb);
+  return buf;
+}
+
+void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {
+  if (!flow.velocity.allFinite() || !(flow.velocity.norm() > 0.0) ||
+      !std::isfinite(flow.velocity.norm()))
+    throw InputError("", 0, "velocity", "the onset speed must be a positive finite number");
+  if (mesh.wall_height && flow.velocity.z() != 0.0)
+    throw InputError("", 0, "velocity",
+                     "the onset flow must be parallel to the wall (no z component) when there is "
+                     "a wall: the wall images hold only for such a stream");
+  if (!positive_finite(flow.density))
+    throw InputError("", 0, "density", "the density must be a positive finite number");
+  if (!positive_finite(options.reference.frontal_area))
+    throw InputError("", 0, "frontal_area", "the reference area S must be positive");
+  if (!positive_finite(options.reference.length))
+    throw InputError("", 0, "length", "the reference length L must be positive");
+  if (mesh.nt < 3 || mesh.nx < 2 || mesh.size() != mesh.nt * mesh.nx)
+    throw InputError("", 0, "panels",
+                     "the mesh needs at least 3 panels around and 2 along, stored ring by ring "
+                     "(got nt = " +
+                         std::to_string(mesh.nt) + ", nx = " + std::to_string(mesh.nx) + ", " +
+                         std::to_string(mesh.size()) + " panels)");
+  if (!mesh.pivot.allFinite()) throw InputError("", 0, "pivot", "the pivot is not finite");
+  for (int i = 0; i < mesh.size(); ++i) {
+    const Panel& p = mesh.panels[i];
+    bool finite = p.centroid.allFinite() && p.normal.allFinite() && std::isfinite(p.area);
+    for (const auto& c : p.corners) finite = finite && c.allFinite();
+    if (!finite || !(p.area > 0.0))
+      throw InputError("", 0, "panels",
+                       "panel " + std::to_string(i) + " has a non-finite or zero-area geometry");
+  }
+  const int columns = options.added_mass ? 7 : 1;
+  const double need = dense_solve_bytes(mesh.size(), columns);
+  const MemoryLimit limit =
+      options.memory_limit ? MemoryLimit{*options.memory_limit,
+                                         "the limit given is " + gigabytes(*options.memory_limit)}
+                           : available_memory();
+  if (limit.bytes > 0.0 && need > limit.bytes) {
+    throw InputError("", 0, "panels",
+                     std::to_string(mesh.size()) + " panels need about " + gigabytes(need) +
+                         " for the dense influence matrices; " + limit.what + ": use fewer panels");
+  }
+  if (mesh.wall_height) {
+    if (!std::isfinite(*mesh.wall_height))
+      throw InputError("", 0, "height", "the wall height is not finite");
+    const double gap = *mesh_wall_gap(mesh);
+    if (!(gap > 0.0)) {
+      std::ostringstream s;
+      s << "the body reaches or crosses the wall z = -" << *mesh.wall_height << " m (smallest gap "
+        << gap << " m); move the wall further away";
+      throw InputError("", 0, "height", s.str());
+    }
+  }
+}
+
+void require_finite(bool ok, const char* what) {
+  if (!ok) throw NumericalError(std::string("BIEM: the ") + what + " is not finite");
+}
+
+}  // namespace
+
+double dense_solve_bytes(long panels, int right_hand_sides) {
+  const double n = static_cast<double>(panels);
+  // Per panel: the mesh and flat panels (~600 B), the source row of each assembling thread, and
+  // σ, the right-hand sides, the solution and the residual (4 × 8 B per right-hand side).
+  return 2.0 * 8.0 * n * n + n * (600.0 + 32.0 * right_hand_sides);
+}
+
+MemoryLimit available_memory() {
+  MemoryLimit out;
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0) {
+    out.bytes = static_cast<double>(pages) * static_cast<double>(page);
+    out.what = "this machine has " + gigabytes(out.bytes);
+  }
+  rlimit as{};
+  if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
+    const double cap = static_cast<double>(as.rlim_cur);
+    if (out.bytes <= 0.0 || cap < out.bytes) {
+      out.bytes = cap;
+      out.what = "this process may use " + gigabytes(cap) + " (ulimit -v)";
+    }
+  }
+  return out;
+}
+
+std::optional<double> mesh_wall_gap(const Mesh& mesh) {
+  if (!mesh.wall_height) return std::nullopt;
+  double low = std::numeric_limits<double>::infinity();
+  for (const Panel& p : mesh.panels)
+    for (const auto& c : p.corners) low = std::min(low, c.z());
+  return low + *mesh.wall_height;
+}
+
+Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {
+  validate(mesh, flow, options);
+  const int n = mesh.size();
+  const double speed = flow.velocity.norm();
+  Prediction out;
+  out.panels = n;
+
+  auto t0 = Clock::now();
+  const int columns = options.added_mass ? 7 : 1;
+  Eigen::MatrixXd sigma(n, columns);
+  for (int i = 0; i < n; ++i) sigma(i, 0) = -flow.velocity.dot(mesh.panels[i].normal);
+  if (options.added_mass) sigma.rightCols(6) = generalized_normals(mesh);
+  const BieSystem system = assemble(mesh, sigma, options.assembly);
+  out.timing.assemble = seconds_since(t0);
+
+  t0 = Clock::now();
+  const auto solver = options.solver ? options.solver : default_solver();
+  const SolveResult solved = solver->solve(system.matrix, system.rhs);
+  out.residual = solved.residual;
+  out.rcond = solved.rcond;
+  out.timing.solve = seconds_since(t0);
+
+  t0 = Clock::now();
+  out.phi = solved.x.col(0);
+  out.sigma = sigma.col(0);
+  out.velocity = surface_velocity(mesh, out.phi, flow.velocity);
+  out.speed.resize(n);
+  for (int i = 0; i < n; ++i) out.speed(i) = out.velocity[i].norm();
+  const PressureLoads loads = pressure_loads(mesh, out.velocity, speed, flow.density);
+  out.cp = loads.cp;
+  out.force = loads.force;
+  out.moment = loads.moment;
+  out.coefficients = coefficients(out.force, out.moment, speed, flow.density, options.reference);
+  if (options.added_mass) out.added_mass = added_mass(mesh, solved.x.rightCols(6), flow.density);
+  require_finite(out.phi.allFinite() && out.speed.allFinite(), "surface solution");
+  require_finite(out.force.allFinite() && out.moment.allFinite(), "force or moment");
+  require_finite(out.added_mass.allFinite(), "added-mass matrix");
+  out.timing.post = seconds_since(t0);
+  return out;
+}
+
+}  // namespace tl::model

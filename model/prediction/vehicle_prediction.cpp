@@ -1,0 +1,32 @@
+// Flow, reference values and sweep meshes from a vehicle description.
+#include "model/prediction/vehicle_prediction.hpp"
+
+#include <numbers>
+
+#include "model/geometry/panelizer.hpp"
+
+namespace tl::model {
+
+Flow flow_for(const Vehicle& vehicle) {
+  Flow flow;
+  if (vehicle.velocity) flow.velocity = *vehicle.velocity;
+  if (vehicle.density) flow.density = *vehicle.density;
+  return flow;
+}
+
+Reference reference_for(const Profile& profile) {
+  return {profile.frontal_area(), profile.length()};
+}
+
+MeshForCase sweep_meshes(const Vehicle& vehicle, const Profile& profile) {
+  // Copies: the callable may outlive the caller's references.
+  return [vehicle, profile](const SweepCase& c) {
+    Vehicle placed = vehicle;
+    placed.placement.wall_height.reset();
+    placed.placement.gap_over_d = c.gap_over_d;
+    placed.placement.pitch = c.pitch_deg * std::numbers::pi / 180.0;
+    return panelize(placed, profile);
+  };
+}
+
+}  // namespace tl::model

@@ -1,0 +1,138 @@
+// Building the coefficient table from the store and writing it as CSV or JSON.
+#include "session/export_table.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "common/error.hpp"
+
+namespace tl::session {
+
+std::vector<ExportRow> export_rows(db::Store& store, std::optional<db::Id> run_id) {
+  std::vector<db::RunRecord> runs;
+  if (run_id) {
+    auto r = store.run(*run_id);
+    if (!r)
+      throw InputError("", 0, "--run", "no run " + std::to_string(*run_id) + " in the database");
+    runs.push_back(*r);
+  } else {
+    runs = store.runs();
+  }
+  std::vector<ExportRow> rows;
+  for (const auto& run : runs) {
+    const auto vehicle = store.vehicle(run.vehicle_id);
+    int nt = 0, nx = 0;
+    try {
+      const auto config = nlohmann::json::parse(run.configuration_json);
+      nt = config.at("panels_nt").get<int>();
+      nx = config.at("panels_nx").get<int>();
+    } catch (const nlohmann::json::exception&) {
+      // A run recorded without a panel count has no predictions to look up.
+    }
+    for (const auto& rp : store.reduced_points(run.id)) {
+      if (rp.point.kind != db::PointKind::Measurement || !rp.reduction) continue;
+      const auto& p = rp.point;
+      const auto& red = *rp.reduction;
+      ExportRow row;
+      row.run = run.id;
+      row.point = p.sequence;
+      row.point_id = p.id;
+      row.pitch_deg = p.pitch_rad * 180.0 / M_PI;
+      row.gap_over_d = p.gap_over_d;
+      row.speed_mps = red.speed_mps;
+      row.cs = red.cs;
+      row.u_cs = red.u_cs;
+      row.cm = red.cm;
+      row.u_cm = red.u_cm;
+      row.cx = red.cx;
+      row.cz = red.cz;
+      row.calibration = red.calibration_id;
+      row.run_status = std::string(db::to_string(run.status));
+      if (vehicle && nt > 0) {
+        db::PredictionKey key{vehicle->geometry_sha256, nt, nx, p.gap_over_d, p.pitch_rad, ""};
+        if (auto pred = store.find_prediction(key)) {
+          row.cs_pred = pred->cs;
+          row.cm_pred = pred->cm;
+        }
+      }
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+namespace {
+
+// The shortest text that reads back as the same double (0.15, not 0.14999999999999999): what a
+// spreadsheet shows is what the database holds.
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string speed_column(const SpeedUnit& unit) {
+  std::string name = "speed_" + unit.name;
+  for (char& c : name)
+    if (c == '/') c = '_';
+  return name;
+}
+
+}  // namespace
+
+void write_csv(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::ostream& out) {
+  out << "run,point,pitch_deg,gap_over_d," << speed_column(unit)
+      << ",Cs,u_Cs,Cm,u_Cm,Cx,Cz,Cs_pred,Cm_pred,calibration,run_status\n";
+  auto opt = [&](const std::optional<double>& v) {
+    if (v) out << shortest(*v);
+  };
+  for (const auto& r : rows) {
+    out << r.run << ',' << r.point;
+    for (double v : {r.pitch_deg, r.gap_over_d, r.speed_mps / unit.to_mps, r.cs, r.u_cs, r.cm,
+                     r.u_cm, r.cx, r.cz})
+      out << ',' << shortest(v);
+    out << ',';
+    opt(r.cs_pred);
+    out << ',';
+    opt(r.cm_pred);
+    out << ',';
+    if (r.calibration) out << *r.calibration;
+    out << ',' << r.run_status << '\n';
+  }
+}
+
+void write_json(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::ostream& out) {
+  nlohmann::json j;
+  j["units"] = {
+      {"pitch_deg", "degrees, > 0 bow away from the wall"},
+      {"gap_over_d", "smallest gap to the wall / maximum diameter"},
+      {"speed", unit.name},
+      {"coefficients",
+       "Cs = F_wall/(q S), Cx = Fx/(q S), Cz = Fz/(q S), Cm = My/(q S L), q = rho U^2/2"}};
+  j["columns"] = {"run", "point",   "pitch_deg", "gap_over_d",  "speed",
+                  "Cs",  "u_Cs",    "Cm",        "u_Cm",        "Cx",
+                  "Cz",  "Cs_pred", "Cm_pred",   "calibration", "run_status"};
+  nlohmann::json list = nlohmann::json::array();
+  auto opt = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  for (const auto& r : rows)
+    list.push_back({{"run", r.run},
+                    {"point", r.point},
+                    {"pitch_deg", r.pitch_deg},
+                    {"gap_over_d", r.gap_over_d},
+                    {"speed", r.speed_mps / unit.to_mps},
+                    {"Cs", r.cs},
+                    {"u_Cs", r.u_cs},
+                    {"Cm", r.cm},
+                    {"u_Cm", r.u_cm},
+                    {"Cx", r.cx},
+                    {"Cz", r.cz},
+                    {"Cs_pred", opt(r.cs_pred)},
+                    {"Cm_pred", opt(r.cm_pred)},
+                    {"calibration", opt(r.calibration)},
+                    {"run_status", r.run_status}});
+  j["rows"] = list;
+  out << j.dump(2) << '\n';
+}
+
+}  // namespace tl::session

@@ -1,0 +1,37 @@
+// The coefficient table of stored runs: measured coefficients beside their predictions.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <vector>
+
+#include "session/rig.hpp"
+#include "db/store.hpp"
+
+namespace tl::session {
+
+// One measurement point of a run in its current reduction, with the prediction for its
+// configuration when the store has one. Every value can be traced back in the store through
+// run, point (the sequence) and calibration.
+struct ExportRow {
+  db::Id run = 0;
+  int point = 0;  // the sequence number within the run
+  db::Id point_id = 0;
+  double pitch_deg = 0.0, gap_over_d = 0.0, speed_mps = 0.0;
+  double cs = 0.0, u_cs = 0.0, cm = 0.0, u_cm = 0.0, cx = 0.0, cz = 0.0;
+  std::optional<double> cs_pred, cm_pred;
+  std::optional<db::Id> calibration;
+  std::string run_status;  // open, complete or aborted: an exported table says which
+};
+
+// The rows of one run, or of every run (oldest first) when `run` is empty. Zero readings and
+// points without a reduction are left out: they have no coefficients.
+std::vector<ExportRow> export_rows(db::Store& store, std::optional<db::Id> run);
+
+// CSV with a header whose names carry the units: speed_ft_s (or the given unit), pitch_deg.
+// Empty cells where a prediction is missing. Numbers at full double precision.
+void write_csv(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::ostream& out);
+// {"units": {...}, "columns": [...], "rows": [{...}, ...]} with null for a missing prediction.
+void write_json(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::ostream& out);
+
+}  // namespace tl::session

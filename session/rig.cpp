@@ -1,0 +1,118 @@
+// The rig configuration read from TOML, and the mock tunnel made consistent with it.
+#include "session/rig.hpp"
+
+#include "common/units.hpp"
+
+namespace tl::session {
+
+SpeedUnit speed_unit(const std::string& name, const std::string& file, int line,
+                     const std::string& field) {
+  if (name == "ft/s") return {name, units::kFoot};
+  if (name == "m/s") return {name, 1.0};
+  if (name == "kn") return {name, 1852.0 / 3600.0};
+  if (name == "in/s") return {name, units::kInch};
+  throw InputError(file, line, field,
+                   "unknown speed unit '" + name + "' (expected ft/s, m/s, kn or in/s)");
+}
+
+RigConfig parse_rig(TomlTable t) {
+  RigConfig rig;
+  const std::string lu = t.get_or<std::string>("length_unit", "in");
+  const auto unit = units::length_unit(lu);
+  if (!unit) t.fail("length_unit", "unknown length unit '" + lu + "' (expected m, ft, in, cm, mm)");
+  auto length = [&](const char* key, double fallback_m) {
+    auto v = t.optional<double>(key);
+    if (!v) return fallback_m;
+    if (*v < 0) t.fail(key, "must not be negative");
+    return *v * *unit;
+  };
+  rig.shaft_radius = length("shaft_radius", rig.shaft_radius);
+  rig.dynamometer_depth = length("dynamometer_depth", rig.dynamometer_depth);
+  if (rig.shaft_radius <= 0) t.fail("shaft_radius", "must be positive");
+
+  rig.water_density = t.get_or("water_density", rig.water_density);
+  if (!(rig.water_density > 500 && rig.water_density < 1500))
+    t.fail("water_density", "expected the density of water in kg/m³ (500..1500)");
+
+  if (auto m = t.table("manometer")) {
+    rig.manometer.fluid_density = m->get_or("fluid_density", rig.manometer.fluid_density);
+    if (!(rig.manometer.fluid_density > 0)) m->fail("fluid_density", "must be positive (kg/m³)");
+    const std::string hu = m->get_or<std::string>("unit", "in");
+    const auto h = units::length_unit(hu);
+    if (!h) m->fail("unit", "unknown length unit '" + hu + "'");
+    rig.manometer.height_unit = *h;
+    rig.manometer_unit = hu;
+    rig.manometer_rest = m->get_or("rest_reading", rig.manometer_rest);
+    rig.manometer_sigma = m->get_or("sigma", rig.manometer_sigma);
+    if (!(rig.manometer_sigma >= 0)) m->fail("sigma", "must not be negative");
+    m->finish();
+  }
+
+  rig.speed_unit = speed_unit(t.get_or<std::string>("speed_unit", "ft/s"), t.file(),
+                              t.line("speed_unit"), t.field("speed_unit"));
+  rig.speed_sigma = t.get_or("speed_sigma_relative", rig.speed_sigma);
+  if (!(rig.speed_sigma >= 0 && rig.speed_sigma < 1))
+    t.fail("speed_sigma_relative", "expected a fraction between 0 and 1");
+
+  if (auto tc = t.table("tunnel")) {
+    // U = k·RPM + U0, k and U0 in the rig's speed unit.
+    calibration::TunnelSpeedCalibration cal;
+    const double su = rig.speed_unit.to_mps;
+    cal.k = tc->required<double>("per_rpm") * su;
+    cal.u0 = tc->get_or("offset", 0.0) * su;
+    cal.sigma_k = tc->get_or("sigma_per_rpm", 0.0) * su;
+    cal.sigma_u0 = tc->get_or("sigma_offset", 0.0) * su;
+    rig.rpm_sigma = tc->get_or("rpm_sigma", rig.rpm_sigma);
+    if (!(cal.k > 0)) tc->fail("per_rpm", "must be positive: the speed grows with the RPM");
+    tc->finish();
+    rig.tunnel = cal;
+  }
+  t.allow({"mock"});
+  t.finish();
+  return rig;
+}
+
+MockSettings parse_mock(std::optional<TomlTable> t, const RigConfig& rig) {
+  MockSettings mock;
+  mock.config.water_density = rig.water_density;
+  if (!t) return mock;
+  auto& c = mock.config;
+  c.seed = static_cast<std::uint64_t>(t->get_or<std::int64_t>("seed", 1));
+  c.bits = t->get_or("bits", c.bits);
+  if (c.bits < 8 || c.bits > 24) t->fail("bits", "expected a converter resolution of 8 to 24 bits");
+  if (auto v = t->optional<double>("noise_v")) c.noise_v.setConstant(*v);
+  if (auto v = t->optional<double>("drift_v_per_s")) c.drift_v_per_s.setConstant(*v);
+  c.hum_v = t->get_or("hum_v", c.hum_v);
+  c.hum_hz = t->get_or("hum_hz", c.hum_hz);
+  c.pressure_coefficient = t->get_or("shaft_pressure_coefficient", c.pressure_coefficient);
+  c.window_a = t->get_or("window_a", c.window_a);
+  c.window_b = t->get_or("window_b", c.window_b);
+  c.window_c = t->get_or("window_c", c.window_c);
+  c.realtime = t->get_or("realtime", c.realtime);
+  if (auto offs = t->numbers("zero_offset_v")) {
+    if (offs->size() != 6) t->fail("zero_offset_v", "expected six offsets, one per load cell");
+    for (int i = 0; i < 6; ++i) c.zero_offset_v(i) = (*offs)[i];
+  }
+  mock.crossflow_drag = t->get_or("crossflow_drag", mock.crossflow_drag);
+  mock.separation_station = t->get_or("separation_station", mock.separation_station);
+  if (!(mock.separation_station >= 0 && mock.separation_station < 1))
+    t->fail("separation_station", "expected a fraction of the body length, 0 to 1");
+  t->finish();
+  return mock;
+}
+
+daq::MockConfig consistent_mock_config(const MockSettings& mock, const RigConfig& rig) {
+  daq::MockConfig c = mock.config;
+  c.water_density = rig.water_density;
+  c.shaft_radius_m = rig.shaft_radius;
+  // calibration::shaft_pressure_load: the balance sees F_z = −ΔP·π r² along the shaft (wall
+  // axes); the mock puts its shaft force on balance Fz, which is wall z for the default frame.
+  const Eigen::Vector3d z_dyn = rig.dynamometer_rotation.transpose() * Eigen::Vector3d::UnitZ();
+  c.shaft_component = 2;
+  c.shaft_sign = -z_dyn.z();
+  c.manometer_density = rig.manometer.fluid_density;
+  c.manometer_noise_m = rig.manometer_sigma * rig.manometer.height_unit;
+  return c;
+}
+
+}  // namespace tl::session

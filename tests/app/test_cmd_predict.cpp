@@ -1,0 +1,162 @@
+// tunnellab predict and sweep end to end: JSON keys and signs, VTK and CSV files, bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/support/command.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using CliRun = tl::test::CommandResult;
+
+CliRun tunnellab(const std::string& args) {
+  return tl::test::run_tunnellab(args, tl::test::Streams::Merged);
+}
+
+std::string slurp(const fs::path& p) { return tl::test::file_text(p); }
+
+const std::string kCsdl = TL_SOURCE_DIR "/examples/csdl666.inp";
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("tl_cmd_predict_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+TEST(CmdPredict, JsonHasTheIssueKeysAndTheCsdlSignsOfSection45) {
+  const CliRun r = tunnellab("predict " + kCsdl + " --json --gap-over-d 0.2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"panels", "gap_over_d", "pitch_deg", "Cs", "Cm", "Cx", "Cy", "Cz",
+                          "force", "moment", "added_mass", "residual", "timing_s"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["panels"], 900);
+  EXPECT_NEAR(j["gap_over_d"].get<double>(), 0.2, 1e-9);
+  EXPECT_GT(j["Cs"].get<double>(), 0.0);  // sucked towards the wall
+  EXPECT_LT(j["Cm"].get<double>(), 0.0);  // bow forced towards the wall
+  EXPECT_LT(j["residual"].get<double>(), 1e-10);
+  // The force is Cs's in SI: F_z = −Cs ½ρU²S with the file's ρ (2 slug/ft³) and U (1 ft/s).
+  const double q_s = 0.5 * j["density"].get<double>() * std::pow(j["speed"].get<double>(), 2) *
+                     j["frontal_area"].get<double>();
+  EXPECT_NEAR(j["force"][2].get<double>(), -j["Cs"].get<double>() * q_s, 1e-9 * q_s);
+  EXPECT_NEAR(j["density"].get<double>(), 2.0 * 515.3788184, 1e-3);
+  const auto& m = j["added_mass"];
+  ASSERT_EQ(m.size(), 6u);
+  for (int a = 0; a < 6; ++a) {
+    ASSERT_EQ(m[a].size(), 6u);
+    for (int b = 0; b < 6; ++b) EXPECT_DOUBLE_EQ(m[a][b].get<double>(), m[b][a].get<double>());
+  }
+  EXPECT_GT(m[2][2].get<double>(), m[0][0].get<double>());  // heave >> surge for a slender body
+  for (const char* t : {"assemble", "solve", "post"})
+    EXPECT_GE(j["timing_s"][t].get<double>(), 0.0);
+}
+
+TEST(CmdPredict, NoWallMeansNoSuctionAndNoDrag) {
+  const CliRun r = tunnellab("predict " + kCsdl + " --json --no-wall");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["gap_over_d"].is_null());
+  // Unbounded axial flow: no force on a closed body (d'Alembert). The 900-panel mesh leaves a
+  // numerical drag from its blunt bow (measured 2.4e-3); doubling the rings along cuts it
+  // ~8x (2.8e-4): the residue is discretization error, not physics.
+  EXPECT_LT(std::abs(j["Cx"].get<double>()), 5e-3);
+  EXPECT_LT(std::abs(j["Cs"].get<double>()), 1e-6);  // up-down symmetric mesh: rounding only
+  // (ConvergenceHeavy.CsdlNumericalDragVanishesWithRingsAlong checks the convergence.)
+}
+
+TEST(CmdPredict, HumanOutputHasUnitsAndVtkHasThePanelFields) {
+  const fs::path vtk = scratch("csdl.vtk");
+  const CliRun r =
+      tunnellab("predict " + kCsdl + " --panels 12x30 --height 4 --vtk " + vtk.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* s : {"Cs", "Cm", "[N]", "added mass", "residual", "gap/D"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  const std::string text = slurp(vtk);
+  for (const char* s : {"SCALARS phi", "SCALARS speed", "SCALARS Cp", "POLYGONS 360"})
+    EXPECT_NE(text.find(s), std::string::npos) << s;
+  fs::remove_all(vtk.parent_path());
+}
+
+TEST(CmdPredict, BadInputExitsTwoWithTheFieldAndWritesNothing) {
+  const fs::path vtk = scratch("never.vtk");
+  struct Case {
+    const char* args;
+    const char* says;
+  } cases[] = {
+      {" --gap-over-d -0.1", "--gap-over-d"},
+      {" --gap-over-d 0", "--gap-over-d"},
+      {" --height 1", "wall"},  // R max = 2.25 ft: the wall would cut the body
+      {" --panels 0x10", "panels"},
+      {" --panels 15x-3", "panels"},
+      {" --panels fifteen", "--panels"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = tunnellab("predict " + kCsdl + c.args + " --vtk " + vtk.string());
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.out;
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << ": " << r.out;
+    EXPECT_FALSE(fs::exists(vtk)) << c.args;
+  }
+  EXPECT_EQ(tunnellab("predict /nonexistent/vehicle.toml").status, 2);
+  // 250000 panels would need 1 TB: refused before any allocation, with the sizes named.
+  const CliRun big = tunnellab("predict " TL_SOURCE_DIR "/examples/sphere.toml --panels 500x500");
+  EXPECT_EQ(big.status, 2) << big.out;
+  EXPECT_NE(big.out.find("250000 panels need about 1000 GB"), std::string::npos) << big.out;
+  EXPECT_NE(big.out.find("use fewer panels"), std::string::npos) << big.out;
+  fs::remove_all(vtk.parent_path());
+}
+
+TEST(CmdSweep, EveryCombinationGoesToTheCsvInOrder) {
+  const fs::path csv = scratch("sweep.csv");
+  const CliRun r = tunnellab(
+      "sweep " + kCsdl + " --panels 10x24 --gap-over-d 0.2,0.5 --pitch 0,2 --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream in(slurp(csv));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "pitch_deg,gap_over_d,Cs,Cm,Cx,Cz,panels,seconds");
+  int rows = 0;
+  double cs_first = 0, cs_second = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    double pitch = 0, gap = 0, cs = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &pitch, &gap, &cs), 3) << line;
+    if (rows == 1) {
+      EXPECT_EQ(pitch, 0.0);
+      EXPECT_EQ(gap, 0.2);
+      cs_first = cs;
+    }
+    if (rows == 2) cs_second = cs;
+    if (rows == 3) {
+      EXPECT_EQ(pitch, 2.0);
+    }
+    EXPECT_NE(line.find(",240,"), std::string::npos) << line;  // 10 x 24 panels
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_GT(cs_first, cs_second);  // closer to the wall, more suction
+  // Not a terminal: no progress bar in the captured output.
+  EXPECT_EQ(r.out.find("[#"), std::string::npos);
+  fs::remove_all(csv.parent_path());
+}
+
+TEST(CmdSweep, BadListsExitTwoAndWriteNoCsv) {
+  const fs::path csv = scratch("bad.csv");
+  for (const char* gaps : {"0.2,abc", "0.5:0.1:0.1", "-0.1", "0.1:1:0"}) {
+    const CliRun r =
+        tunnellab("sweep " + kCsdl + " --gap-over-d " + gaps + " --csv " + csv.string());
+    EXPECT_EQ(r.status, 2) << gaps << ": " << r.out;
+    EXPECT_FALSE(fs::exists(csv)) << gaps;
+  }
+  fs::remove_all(csv.parent_path());
+}
+
+}  // namespace

@@ -1,0 +1,186 @@
+// predict()'s contract: bad input and untrustworthy numbers give clear errors, never NaN results.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "common/error.hpp"
+#include "model/biem/coefficients.hpp"
+#include "model/prediction/prediction.hpp"
+#include "model/biem/solver.hpp"
+#include "model/prediction/sweep.hpp"
+#include "tests/model/spheroid_mesh.hpp"
+
+namespace tl::model {
+namespace {
+
+using Eigen::Vector3d;
+using testing::sphere_mesh;
+constexpr double kPi = std::numbers::pi;
+
+PredictOptions options() {
+  PredictOptions o;
+  o.reference = {kPi * 0.25, 1.0};
+  return o;
+}
+
+TEST(Predict, RejectsZeroOrNegativeSpeedAndDensity) {
+  const Mesh mesh = sphere_mesh(0.5, 8, 8);
+  Flow f;
+  f.velocity = Vector3d::Zero();
+  EXPECT_THROW(predict(mesh, f, options()), InputError);
+  f.velocity = Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_THROW(predict(mesh, f, options()), InputError);
+  f = Flow{};
+  f.density = 0.0;
+  EXPECT_THROW(predict(mesh, f, options()), InputError);
+  f.density = -1000.0;
+  EXPECT_THROW(predict(mesh, f, options()), InputError);
+  PredictOptions o = options();
+  o.reference.frontal_area = 0.0;
+  EXPECT_THROW(predict(mesh, Flow{}, o), InputError);
+}
+
+TEST(Predict, RejectsAStreamTowardsTheWallButTakesOneAcrossTheBody) {
+  const Mesh near_wall = sphere_mesh(0.5, 12, 12, 1.0);  // gap/D 0.5
+  Flow towards;
+  towards.velocity = Vector3d(1, 0, 0.1);
+  try {
+    predict(near_wall, towards, options());
+    FAIL() << "a stream through the wall was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "velocity");
+  }
+  EXPECT_NO_THROW(predict(sphere_mesh(0.5, 12, 12), towards, options()));  // no wall: any stream
+  // Parallel to the wall but along y: the images hold as well. A sphere does not care which
+  // way the stream runs parallel to the wall, so Cs must match the x stream's; the meshes
+  // differ (poles on the x axis), so within the 576-panel discretization error (2-3 %, the
+  // sphere-suction table of docs/biem.md).
+  const Mesh m = sphere_mesh(0.5, 24, 24, 1.0);
+  Flow along_y;
+  along_y.velocity = Vector3d(0, 1, 0);
+  const Prediction px = predict(m, Flow{}, options());
+  const Prediction py = predict(m, along_y, options());
+  EXPECT_GT(py.coefficients.cs, 0.0);
+  EXPECT_NEAR(py.coefficients.cs / px.coefficients.cs, 1.0, 0.05);
+  EXPECT_LT(std::abs(py.coefficients.cy), 1e-3);  // no side force on a sphere
+}
+
+TEST(Predict, RefusesAMeshTooLargeForMemoryBeforeAssembling) {
+  // The dense matrix and its LU copy: 16 N^2 bytes, 130 GB for 90000 panels.
+  EXPECT_NEAR(dense_solve_bytes(90000, 7) / 1.296e11, 1.0, 1e-3);
+  EXPECT_GT(available_memory().bytes, 0.0);    // sysconf knows this machine's memory
+  const Mesh mesh = sphere_mesh(0.5, 20, 20);  // 400 panels: 2.6 MB dense, 0.3 MB the rest
+  PredictOptions o = options();
+  o.memory_limit = 1e6;
+  try {
+    predict(mesh, Flow{}, o);
+    FAIL() << "400 panels fitted in 1 MB";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "panels");
+    const std::string what = e.what();
+    EXPECT_NE(what.find("400 panels need about 0.0029 GB"), std::string::npos) << what;
+    EXPECT_NE(what.find("the limit given is 0.001 GB"), std::string::npos) << what;
+    EXPECT_NE(what.find("use fewer panels"), std::string::npos) << what;
+  }
+  o.memory_limit = 1e7;
+  EXPECT_NO_THROW(predict(mesh, Flow{}, o));
+}
+
+TEST(Predict, RejectsAWallThatTouchesOrCutsTheBodyNamingTheGap) {
+  try {
+    predict(sphere_mesh(0.5, 8, 8, 0.4), Flow{}, options());
+    FAIL() << "a wall inside the body was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "height");
+    EXPECT_NE(std::string(e.what()).find("gap"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(predict(sphere_mesh(0.5, 8, 8, 0.5), Flow{}, options()), InputError);  // touching
+}
+
+TEST(Predict, RejectsEmptyOrNonFiniteMeshes) {
+  EXPECT_THROW(predict(Mesh{}, Flow{}, options()), InputError);
+  Mesh bad = sphere_mesh(0.5, 8, 8);
+  bad.panels[5].corners[2].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(predict(bad, Flow{}, options()), InputError);
+  Mesh flat = sphere_mesh(0.5, 8, 8);
+  flat.panels[3].area = 0.0;
+  EXPECT_THROW(predict(flat, Flow{}, options()), InputError);
+}
+
+TEST(Solver, SingularOrNonFiniteSystemsAreNumericalErrorsNotNaN) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Identity(4, 4);
+  a.row(2) = a.row(1);  // singular
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Ones(4, 1);
+  EXPECT_THROW(DenseLuSolver().solve(a, b), NumericalError);
+  Eigen::MatrixXd nan = Eigen::MatrixXd::Identity(4, 4);
+  nan(0, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(DenseLuSolver().solve(nan, b), NumericalError);
+  EXPECT_THROW(GmresSolver().solve(nan, b), NumericalError);
+  Eigen::MatrixXd ill = Eigen::MatrixXd::Identity(4, 4);
+  ill(3, 3) = 1e-15;  // rcond ~1e-15: the answer would be noise
+  EXPECT_THROW(DenseLuSolver().solve(ill, b), NumericalError);
+}
+
+TEST(Solver, GmresAgreesWithLuOnTheBieSystem) {
+  const Mesh mesh = sphere_mesh(0.5, 12, 12, 0.8);
+  PredictOptions lu = options(), gm = options();
+  gm.solver = std::make_shared<GmresSolver>(1e-12);
+  const Prediction a = predict(mesh, Flow{}, lu), b = predict(mesh, Flow{}, gm);
+  // Both solve the same system to ~1e-12 relative: the potentials agree to that order.
+  EXPECT_LT((a.phi - b.phi).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(b.residual, 1e-11);
+  EXPECT_NEAR(a.coefficients.cs, b.coefficients.cs, 1e-8);
+}
+
+TEST(Coefficients, SignsFollowTheLabConventions) {
+  // A force towards the wall (−z) is suction; a positive My (about +y) lifts the bow.
+  const Coefficients c =
+      coefficients(Vector3d(1.0, 2.0, -3.0), Vector3d(0.0, 4.0, 0.0), 2.0, 1000.0, {0.5, 2.0});
+  const double q = 0.5 * 1000.0 * 4.0 * 0.5;
+  EXPECT_DOUBLE_EQ(c.cs, 3.0 / q);
+  EXPECT_DOUBLE_EQ(c.cz, -3.0 / q);
+  EXPECT_DOUBLE_EQ(c.cx, 1.0 / q);
+  EXPECT_DOUBLE_EQ(c.cy, 2.0 / q);
+  EXPECT_DOUBLE_EQ(c.cm, 4.0 / (q * 2.0));
+}
+
+TEST(Predict, ReportsTimingsResidualAndFiniteResults) {
+  const Prediction p = predict(sphere_mesh(0.5, 10, 10, 0.9), Flow{}, options());
+  EXPECT_EQ(p.panels, 100);
+  EXPECT_GT(p.timing.assemble, 0.0);
+  EXPECT_GT(p.timing.solve, 0.0);
+  EXPECT_GT(p.timing.post, 0.0);
+  EXPECT_LT(p.residual, 1e-12);  // direct LU: rounding level
+  EXPECT_GT(p.rcond, 0.01);      // the second-kind system is well conditioned
+  EXPECT_TRUE(p.added_mass.allFinite());
+  EXPECT_LT((p.added_mass - p.added_mass.transpose()).norm(), 1e-9 * p.added_mass.norm());
+}
+
+TEST(Sweep, RunsEveryCombinationPitchMajorAndReportsProgress) {
+  const auto grid = sweep_grid({0.0, 5.0}, {0.5, 1.0, 2.0});
+  ASSERT_EQ(grid.size(), 6u);
+  EXPECT_EQ(grid[1].pitch_deg, 0.0);
+  EXPECT_EQ(grid[1].gap_over_d, 1.0);
+  EXPECT_EQ(grid[3].pitch_deg, 5.0);
+  int calls = 0;
+  PredictOptions o = options();
+  o.added_mass = false;
+  const auto rows = sweep(
+      grid, [](const SweepCase& c) { return sphere_mesh(0.5, 8, 8, 0.5 + c.gap_over_d); }, Flow{},
+      o,
+      [&](int done, int total) {
+        ++calls;
+        EXPECT_EQ(total, 6);
+        EXPECT_EQ(done, calls);
+      });
+  EXPECT_EQ(calls, 6);
+  ASSERT_EQ(rows.size(), 6u);
+  // Suction falls with the gap (the same mesh at each gap).
+  EXPECT_GT(rows[0].coefficients.cs, rows[1].coefficients.cs);
+  EXPECT_GT(rows[1].coefficients.cs, rows[2].coefficients.cs);
+}
+
+}  // namespace
+}  // namespace tl::model

@@ -1,0 +1,122 @@
+// A run's points become one Cs and one Cm figure per pitch angle, with the matching predictions.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "common/error.hpp"
+#include "ui/figures/run_figures.hpp"
+
+namespace tl::ui {
+namespace {
+
+RunFigureInput three_pitches() {
+  RunFigureInput in;
+  in.run_id = 7;
+  in.vehicle = "CSDL";
+  in.simulated = true;
+  int seq = 0;
+  for (double pitch : {0.0, 10.0, -10.0})
+    for (double gap : {0.2, 0.5, 1.0})
+      in.points.push_back(
+          {++seq, pitch + 1e-12, gap, 4.0, 0.1 * gap + pitch, 0.01, -0.01 * gap - pitch, 0.001});
+  for (double pitch : {0.0, 10.0})  // no prediction at -10°
+    for (double gap : {0.2, 0.5, 1.0}) in.predictions.push_back({pitch, gap, 0.11 * gap, -0.02});
+  return in;
+}
+
+TEST(RunFigures, MakeACsAndACmFigurePerPitchNamedByPitch) {
+  const auto figs = run_figures(three_pitches());
+  ASSERT_EQ(figs.size(), 6u);
+  std::set<std::string> stems;
+  for (const auto& f : figs) stems.insert(f.stem);
+  EXPECT_EQ(stems, (std::set<std::string>{"cs_pitch-10", "cs_pitch0", "cs_pitch+10", "cm_pitch-10",
+                                          "cm_pitch0", "cm_pitch+10"}));
+  EXPECT_EQ(figs[0].stem, "cs_pitch-10");  // ascending pitch, Cs first
+}
+
+TEST(RunFigures, PutEachPointInTheFigureOfItsPitchWithItsOwnUncertainty) {
+  for (const auto& f : run_figures(three_pitches())) {
+    ASSERT_EQ(f.figure.measured.size(), 1u);
+    const auto& pts = f.figure.measured[0].points;
+    ASSERT_EQ(pts.size(), 3u);
+    for (const auto& p : pts) {
+      // The fixture's coefficients encode the pitch: Cs = 0.1 gap + pitch, Cm = −0.01 gap − pitch.
+      if (f.coefficient == Coefficient::Cs) {
+        EXPECT_NEAR(p.y, 0.1 * p.x + f.pitch_deg, 1e-9);
+        EXPECT_EQ(p.u, 0.01);
+      } else {
+        EXPECT_NEAR(p.y, -0.01 * p.x - f.pitch_deg, 1e-9);
+        EXPECT_EQ(p.u, 0.001);
+      }
+    }
+  }
+}
+
+TEST(RunFigures, AttachThePredictionOfThePitchAndSayWhenThereIsNone) {
+  for (const auto& f : run_figures(three_pitches())) {
+    if (f.pitch_deg == -10.0) {
+      EXPECT_FALSE(f.has_prediction);
+      EXPECT_TRUE(f.figure.predicted.empty());
+    } else {
+      ASSERT_TRUE(f.has_prediction) << f.stem;
+      ASSERT_EQ(f.figure.predicted[0].points.size(), 3u);
+      const double want = f.coefficient == Coefficient::Cs ? 0.11 * 0.5 : -0.02;
+      EXPECT_NEAR(f.figure.predicted[0].points[1].y, want, 1e-12);
+    }
+  }
+}
+
+TEST(RunFigures, SeparateSpeedsIntoSeries) {
+  RunFigureInput in;
+  in.run_id = 1;
+  in.points = {{1, 0.0, 0.3, 3.0, 0.5, 0.01, 0, 0},
+               {2, 0.0, 0.3, 6.0, 0.4, 0.01, 0, 0},
+               {3, 0.0, 0.6, 6.04, 0.3, 0.01, 0, 0}};
+  const auto figs = run_figures(in);
+  ASSERT_EQ(figs[0].figure.measured.size(), 2u);
+  EXPECT_EQ(figs[0].figure.measured[0].label, "measured, run 1, U = 3 m/s");
+  EXPECT_EQ(figs[0].figure.measured[1].points.size(), 2u);  // 6.0 and 6.04 are one setting
+}
+
+TEST(RunFigures, TitleLikeTheThesisAndMarkSimulatedData) {
+  const auto figs = run_figures(three_pitches());
+  EXPECT_EQ(figs[2].figure.title,
+            "Suction force coefficient vs. gap/D\npitch +10° (bow away from wall)");
+  EXPECT_EQ(figs[3].figure.title,
+            "Pitch moment coefficient vs. gap/D\npitch \u221210° (bow towards wall)");
+  EXPECT_NE(figs[0].figure.note.find("simulated data (mock tunnel)"), std::string::npos);
+  EXPECT_NE(figs[0].figure.y_label.find("½ρU²S"), std::string::npos);
+}
+
+TEST(RunFigures, RefuseARunWithoutPoints) {
+  RunFigureInput in;
+  in.run_id = 4;
+  try {
+    run_figures(in);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run 4"), std::string::npos);
+  }
+}
+
+TEST(RunOverview, DrawsEveryPitchWithItsPredictionInOneColour) {
+  const auto f = run_overview(three_pitches(), Coefficient::Cs);
+  ASSERT_EQ(f.measured.size(), 3u);
+  ASSERT_EQ(f.predicted.size(), 2u);  // no prediction at −10°
+  EXPECT_EQ(f.measured[0].label, "pitch −10°");
+  EXPECT_EQ(f.measured[1].label, "pitch 0°");
+  EXPECT_EQ(f.predicted[0].label, "BIEM, pitch 0°");
+  EXPECT_EQ(f.predicted[0].colour, f.measured[1].colour);
+  EXPECT_EQ(f.predicted[1].colour, f.measured[2].colour);
+  EXPECT_NE(f.measured[0].colour, f.measured[1].colour);
+}
+
+TEST(PitchStem, IsFileNameSafeAndSigned) {
+  EXPECT_EQ(pitch_stem(10.0), "pitch+10");
+  EXPECT_EQ(pitch_stem(-2.5), "pitch-2.5");
+  EXPECT_EQ(pitch_stem(-1e-9), "pitch0");
+  EXPECT_EQ(pitch_stem(9.99999999), "pitch+10");
+}
+
+}  // namespace
+}  // namespace tl::ui

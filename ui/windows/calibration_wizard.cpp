@@ -1,0 +1,210 @@
+// The wizard's pages and their wiring to a SessionRunner running a calibration script.
+#include "ui/windows/calibration_wizard.hpp"
+
+#include <QFileDialog>
+#include <QFont>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <QWizardPage>
+
+#include "ui/plots/live_channel_plot.hpp"
+
+namespace tl::ui {
+
+// The setup page starts the session when the operator presses Next.
+class SetupPageWidget : public QWizardPage {
+ public:
+  explicit SetupPageWidget(std::function<bool()> start) : start_(std::move(start)) {}
+  bool validatePage() override { return start_(); }
+
+ private:
+  std::function<bool()> start_;
+};
+
+// The cases page is complete once the session has finished (fitted and stored, or stopped).
+class CasesPageWidget : public QWizardPage {
+ public:
+  explicit CasesPageWidget(const CalibrationWizard* w) : w_(w) {}
+  bool isComplete() const override { return w_->finished_; }
+  void changed() { emit completeChanged(); }
+
+ private:
+  const CalibrationWizard* w_;
+};
+
+CalibrationWizard::CalibrationWizard(std::filesystem::path script, std::filesystem::path database,
+                                     std::string device, QWidget* parent)
+    : QWizard(parent) {
+  setWindowTitle("Calibrate the balance");
+  setOption(QWizard::NoBackButtonOnStartPage);
+  setOption(QWizard::NoBackButtonOnLastPage);
+  setOption(QWizard::DisabledBackButtonOnLastPage);
+  runner_ = new SessionRunner(this);
+
+  // 1. Setup.
+  auto* setup = new SetupPageWidget([this] { return start_session(); });
+  setup->setTitle("Calibration script");
+  setup->setSubTitle(
+      "The schedule of load cases (Table 5.2 by default), where to store the "
+      "calibration, and the device. Press Next to begin with the zero reading.");
+  script_ = new QLineEdit(QString::fromStdString(script.string()));
+  database_ = new QLineEdit(QString::fromStdString(database.string()));
+  device_ = new QLineEdit(QString::fromStdString(device));
+  auto* browse = new QPushButton("Browse…");
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, "Calibration script", script_->text(),
+                                                   "Session scripts (*.toml)");
+    if (!f.isEmpty()) script_->setText(f);
+  });
+  auto* script_row = new QHBoxLayout();
+  script_row->addWidget(script_, 1);
+  script_row->addWidget(browse);
+  auto* form = new QFormLayout(setup);
+  form->addRow("Script:", script_row);
+  form->addRow("Database:", database_);
+  form->addRow("Device:", device_);
+  setup->setCommitPage(true);  // once the session runs there is no going back to change it
+  setup->setButtonText(QWizard::CommitButton, "Start");
+  setPage(SetupPage, setup);
+
+  // 2. Cases.
+  auto* cases = new CasesPageWidget(this);
+  cases->setTitle("Load cases");
+  cases->setSubTitle(
+      "Do what the line says, then press Acquire. The point takes 500 scans; the "
+      "session moves to the next case by itself.");
+  instruction_ = new QLabel("Starting…");
+  QFont big = instruction_->font();
+  big.setPointSize(big.pointSize() + 5);
+  big.setBold(true);
+  instruction_->setFont(big);
+  instruction_->setWordWrap(true);
+  instruction_->setMinimumHeight(60);
+  acquire_ = new QPushButton("Acquire");
+  acquire_->setDefault(true);
+  acquire_->setEnabled(false);
+  stop_ = new QPushButton("Stop calibration");
+  progress_ = new QProgressBar();
+  progress_->setFormat("%v / %m scans");
+  live_ = new LiveChannelPlot();
+  live_->setMinimumHeight(180);
+  log_ = new QListWidget();
+  auto* buttons = new QHBoxLayout();
+  buttons->addWidget(acquire_);
+  buttons->addWidget(progress_, 1);
+  buttons->addWidget(stop_);
+  auto* box = new QVBoxLayout(cases);
+  box->addWidget(instruction_);
+  box->addLayout(buttons);
+  box->addWidget(live_, 2);
+  box->addWidget(log_, 1);
+  setPage(CasesPage, cases);
+
+  // 3. Report.
+  auto* rep = new QWizardPage();
+  rep->setTitle("Calibration report");
+  report_title_ = new QLabel();
+  report_title_->setWordWrap(true);
+  report_ = new QPlainTextEdit();
+  report_->setReadOnly(true);
+  report_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  QFont mono("DejaVu Sans Mono");
+  mono.setPointSize(9);
+  report_->setFont(mono);
+  auto* rbox = new QVBoxLayout(rep);
+  rbox->addWidget(report_title_);
+  rbox->addWidget(report_, 1);
+  setPage(ReportPage, rep);
+
+  connect(acquire_, &QPushButton::clicked, this, &CalibrationWizard::acquire);
+  connect(stop_, &QPushButton::clicked, this, &CalibrationWizard::stop_session);
+  connect(runner_, &SessionRunner::prompt, this, [this](const QString& what) {
+    instruction_->setText(what);
+    progress_->setValue(0);  // the bar belongs to the point about to be taken
+    acquire_->setEnabled(true);
+    acquire_->setFocus();
+  });
+  connect(runner_, &SessionRunner::message, this,
+          [this](const QString& m) { log_->addItem(m), log_->scrollToBottom(); });
+  connect(runner_, &SessionRunner::progress, this,
+          [this](qulonglong done, qulonglong total, QVector<double> scan) {
+            progress_->setMaximum(static_cast<int>(total));
+            progress_->setValue(static_cast<int>(done));
+            live_->report(done, total, scan);
+          });
+  connect(runner_, &SessionRunner::point_done, this, [this](const session::PointReport& r) {
+    ++cases_done_;
+    log_->addItem(QString("[%1/%2] %3")
+                      .arg(r.index)
+                      .arg(r.total)
+                      .arg(QString::fromStdString(r.label.empty() ? r.kind : r.label)));
+    log_->scrollToBottom();
+  });
+  auto* cases_page = cases;
+  connect(runner_, &SessionRunner::finished, this,
+          [this, cases_page](bool complete, qlonglong id, QString, QString summary, QString text) {
+            finished_ = true;
+            complete_ = complete;
+            acquire_->setEnabled(false);
+            stop_->setEnabled(false);
+            instruction_->setText(complete
+                                      ? "All cases taken: the calibration is fitted and stored."
+                                      : "The calibration was stopped: nothing was stored.");
+            report_title_->setText(
+                complete ? QString("Stored as calibration %1. %2").arg(id).arg(summary) : summary);
+            report_->setPlainText(text.isEmpty() ? summary : text);
+            cases_page->changed();
+            if (complete) next();
+          });
+  connect(runner_, &SessionRunner::failed, this, [this, cases_page](const QString& m) {
+    finished_ = true;
+    acquire_->setEnabled(false);
+    stop_->setEnabled(false);
+    instruction_->setText("The calibration could not go on.");
+    log_->addItem("⚠ " + m);
+    report_title_->setText("Nothing was stored.");
+    report_->setPlainText(m);
+    cases_page->changed();
+  });
+  resize(900, 700);
+}
+
+CalibrationWizard::~CalibrationWizard() = default;
+
+QString CalibrationWizard::instruction() const { return instruction_->text(); }
+QString CalibrationWizard::report() const { return complete_ ? report_->toPlainText() : QString(); }
+bool CalibrationWizard::acquire_enabled() const { return acquire_->isEnabled(); }
+
+bool CalibrationWizard::start_session() {
+  SessionRunner::Request r;
+  r.script = script_->text().toStdString();
+  r.database = database_->text().toStdString();
+  r.device = device_->text().trimmed().toStdString();
+  r.interactive = true;
+  r.realtime_mock = false;
+  if (r.script.empty() || r.database.empty()) return false;
+  finished_ = false;
+  cases_done_ = 0;
+  return runner_->start(r);
+}
+
+void CalibrationWizard::acquire() {
+  if (!acquire_->isEnabled()) return;
+  acquire_->setEnabled(false);
+  instruction_->setText(instruction_->text() + "  — acquiring…");
+  runner_->answer_prompt(true);
+}
+
+void CalibrationWizard::stop_session() {
+  runner_->answer_prompt(false);
+  runner_->stop();
+}
+
+}  // namespace tl::ui

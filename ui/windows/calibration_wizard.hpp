@@ -1,0 +1,62 @@
+// The calibration wizard: what to hang where, Acquire, next; at the end the calibration report.
+#pragma once
+
+#include <QWizard>
+#include <filesystem>
+
+#include "ui/windows/session_runner.hpp"
+
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+
+namespace tl::ui {
+
+class LiveChannelPlot;
+
+// Three pages: the calibration script and the database; the load cases, one prompt at a time
+// ("sequence 4: 10 lb, pull +X, …" → Acquire); the report, once the session has fitted and
+// stored the calibration. The session (tl::session) does the work on its own thread.
+class CalibrationWizard : public QWizard {
+  Q_OBJECT
+ public:
+  enum PageId { SetupPage, CasesPage, ReportPage };
+
+  CalibrationWizard(std::filesystem::path script, std::filesystem::path database,
+                    std::string device, QWidget* parent = nullptr);
+  ~CalibrationWizard() override;
+
+  SessionRunner* runner() const { return runner_; }
+  QString instruction() const;  // the prompt on show, "" when none
+  QString report() const;       // the report text, "" until the fit is stored
+  bool acquire_enabled() const;
+  int cases_done() const { return cases_done_; }
+
+ public slots:
+  void acquire();  // answers the prompt on show: the weight hangs, take the point
+  void stop_session();
+
+ private:
+  friend class CasesPageWidget;
+  bool start_session();
+  bool finished_ = false;
+  bool complete_ = false;
+  int cases_done_ = 0;
+  SessionRunner* runner_;
+  QLineEdit* script_;
+  QLineEdit* database_;
+  QLineEdit* device_;
+  QLabel* instruction_;
+  QPushButton* acquire_;
+  QPushButton* stop_;
+  QProgressBar* progress_;
+  LiveChannelPlot* live_;
+  QListWidget* log_;
+  QLabel* report_title_;
+  QPlainTextEdit* report_;
+};
+
+}  // namespace tl::ui

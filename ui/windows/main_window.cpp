@@ -1,0 +1,382 @@
+// Lays out the main window and connects the device, the acquirer, the views and the wizard.
+#include "ui/windows/main_window.hpp"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "ui/windows/database_browser.hpp"
+#include "ui/plots/live_channel_plot.hpp"
+#include "ui/figures/number_format.hpp"
+#include "ui/windows/point_acquirer.hpp"
+#include "ui/windows/run_view.hpp"
+#include <QInputDialog>
+#include <QMessageBox>
+
+#include "ui/windows/calibration_wizard.hpp"
+#include "ui/windows/session_runner.hpp"
+
+namespace tl::ui {
+
+MainWindow::MainWindow(Options options, QWidget* parent)
+    : QMainWindow(parent), options_(std::move(options)) {
+  setWindowTitle("TunnelLab");
+  acquirer_ = new PointAcquirer(this);
+
+  device_bar_ = new DeviceBar(options_.factory);
+  device_bar_->set_device_name(options_.device);
+  banner_ = new QLabel();
+  banner_->setWordWrap(true);
+  banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  banner_->hide();
+
+  // Acquisition: the live channels, the controls, the last point's statistics.
+  live_ = new LiveChannelPlot();
+  live_->setMinimumSize(420, 240);
+  take_ = new QPushButton("Take point");
+  take_->setToolTip("Acquire one point (500 scans at 100 Hz by default) from the open device");
+  cancel_ = new QPushButton("Cancel point");
+  cancel_->setToolTip("Stop the point in progress; nothing of it is kept");
+  progress_ = new QProgressBar();
+  progress_->setFormat("%v / %m scans");
+  progress_->setValue(0);
+  point_status_ = new QLabel("Open a device to take a point.");
+  point_status_->setWordWrap(true);
+  stop_session_ = new QPushButton("Stop session");
+  stop_session_->setToolTip(
+      "Stop the session script: the point in progress is discarded, "
+      "every stored point stays");
+  stop_session_->setEnabled(false);
+  auto* controls = new QHBoxLayout();
+  controls->addWidget(take_);
+  controls->addWidget(cancel_);
+  controls->addWidget(stop_session_);
+
+  channels_ = new QTableWidget(0, 5);
+  channels_->setHorizontalHeaderLabels(
+      {"load cell", "mean (V)", "std (mV)", "p-p (mV)", "clipped"});
+  channels_->verticalHeader()->hide();
+  channels_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  channels_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  channels_->horizontalHeaderItem(3)->setToolTip("peak to peak: largest minus smallest sample");
+  channels_->horizontalHeaderItem(4)->setToolTip(
+      "samples at either end of the converter's range (saturated)");
+  channels_->verticalHeader()->setDefaultSectionSize(22);
+  channels_->setMinimumHeight(7 * 22 + 6);  // the six load cells without scrolling
+  channels_->setMaximumHeight(9 * 22 + 6);
+
+  auto* acq_box = new QGroupBox("Live load-cell channels");
+  auto* acq = new QVBoxLayout(acq_box);
+  acq->addWidget(live_, 1);
+  acq->addLayout(controls);
+  acq->addWidget(progress_);  // a row of its own: "500 / 500 scans" never wraps
+  acq->addWidget(point_status_);
+  acq->addWidget(channels_);
+
+  run_view_ = new RunView(RunView::Layout::PlotsAboveTable);
+  auto* run_box = new QGroupBox("Current run");
+  auto* run_layout = new QVBoxLayout(run_box);
+  run_layout->addWidget(run_view_);
+
+  auto* tunnel_split = new QSplitter(Qt::Horizontal);
+  tunnel_split->addWidget(acq_box);
+  tunnel_split->addWidget(run_box);
+  tunnel_split->setStretchFactor(0, 2);
+  tunnel_split->setStretchFactor(1, 3);
+
+  browser_ = new DatabaseBrowser();
+  tabs_ = new QTabWidget();
+  tabs_->addTab(tunnel_split, "Tunnel");
+  tabs_->addTab(browser_, "Database");
+
+  auto* central = new QWidget();
+  auto* box = new QVBoxLayout(central);
+  box->setContentsMargins(6, 6, 6, 6);
+  box->addWidget(device_bar_);
+  box->addWidget(banner_);
+  box->addWidget(tabs_, 1);
+  setCentralWidget(central);
+
+  auto* file = menuBar()->addMenu("&File");
+  auto* open_db = file->addAction("&Open database…");
+  connect(open_db, &QAction::triggered, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, "Open a TunnelLab database", {},
+                                                   "TunnelLab databases (*.db);;All files (*)");
+    if (!f.isEmpty()) open_database(f);
+  });
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close);
+  auto* tunnel = menuBar()->addMenu("&Tunnel");
+  tunnel->addAction("&Take point", this, &MainWindow::take_point);
+  tunnel->addAction("&Cancel point", this, &MainWindow::cancel_point);
+  tunnel->addSeparator();
+  tunnel->addAction("&Run a session script…", this, [this] {
+    const QString f =
+        QFileDialog::getOpenFileName(this, "Session script", {}, "Session scripts (*.toml)");
+    if (!f.isEmpty()) run_session_script(f);
+  });
+  tunnel->addAction("&Stop the session", this, &MainWindow::stop_session);
+  tunnel->addAction("Ca&librate the balance…", this, &MainWindow::open_calibration_wizard);
+
+  connect(take_, &QPushButton::clicked, this, &MainWindow::take_point);
+  connect(cancel_, &QPushButton::clicked, this, &MainWindow::cancel_point);
+  connect(device_bar_, &DeviceBar::device_opened, this, [this] {
+    banner_->hide();
+    update_actions();
+  });
+  connect(device_bar_, &DeviceBar::device_closed, this, [this] { update_actions(); });
+  connect(device_bar_, &DeviceBar::error, this,
+          [this](const QString& m) { show_message(m, true); });
+  connect(browser_, &DatabaseBrowser::error, this,
+          [this](const QString& m) { show_message(m, true); });
+  connect(run_view_, &RunView::error, this, [this](const QString& m) { show_message(m, true); });
+  connect(acquirer_, &PointAcquirer::progress, this,
+          [this](qulonglong done, qulonglong total, QVector<double> scan) {
+            progress_->setMaximum(static_cast<int>(total));
+            progress_->setValue(static_cast<int>(done));
+            if (done > 0) live_->add_scan(done - 1, scan);
+          });
+  connect(acquirer_, &PointAcquirer::finished, this, &MainWindow::point_done);
+  connect(stop_session_, &QPushButton::clicked, this, &MainWindow::stop_session);
+  session_ = new SessionRunner(this);
+  connect(session_, &SessionRunner::progress, this,
+          [this](qulonglong done, qulonglong total, QVector<double> scan) {
+            progress_->setMaximum(static_cast<int>(total));
+            progress_->setValue(static_cast<int>(done));
+            live_->report(done, total, scan);
+          });
+  connect(session_, &SessionRunner::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  connect(session_, &SessionRunner::point_done, this, [this](const session::PointReport& r) {
+    point_status_->setText(QString("Point %1 of %2 stored.").arg(r.index).arg(r.total));
+    if (r.kind != "measurement") return;
+    session_input_.points.push_back(
+        {r.sequence, r.pitch_deg, r.gap_over_d, r.speed_mps, r.cs, r.u_cs, r.cm, r.u_cm});
+    if (r.cs_pred && r.cm_pred)
+      session_input_.predictions.push_back({r.pitch_deg, r.gap_over_d, *r.cs_pred, *r.cm_pred});
+    run_view_->show_input(session_input_);
+  });
+  connect(session_, &SessionRunner::prompt, this, [this](const QString& what) {
+    auto* box = new QMessageBox(QMessageBox::Information, "TunnelLab", what,
+                                QMessageBox::Ok | QMessageBox::Cancel, this);
+    box->setInformativeText("Press OK when it is done; Cancel stops the session.");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    connect(box, &QMessageBox::finished, this,
+            [this](int result) { session_->answer_prompt(result == QMessageBox::Ok); });
+    box->open();
+  });
+  connect(session_, &SessionRunner::number_wanted, this, [this](const QString& what) {
+    auto* dialog = new QInputDialog(this);
+    dialog->setLabelText(what);
+    dialog->setInputMode(QInputDialog::DoubleInput);
+    dialog->setDoubleDecimals(3);
+    dialog->setDoubleRange(-1e6, 1e6);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QInputDialog::finished, this, [this, dialog](int result) {
+      session_->answer_number(result == QDialog::Accepted
+                                  ? std::optional<double>(dialog->doubleValue())
+                                  : std::nullopt);
+    });
+    dialog->open();
+  });
+  connect(session_, &SessionRunner::finished, this,
+          [this](bool complete, qlonglong id, QString kind, QString summary, QString) {
+            update_actions();
+            show_message(summary, !complete);
+            browser_->refresh();
+            if (kind == "run" && id > 0) run_view_->show_run(options_.database, id);
+          });
+  connect(session_, &SessionRunner::failed, this, [this](const QString& m) {
+    update_actions();
+    show_message("The session stopped: " + m, true);
+  });
+  connect(acquirer_, &PointAcquirer::failed, this, &MainWindow::point_failed);
+
+  statusBar()->showMessage("Ready.");
+  resize(1400, 860);
+  if (!options_.database.empty()) open_database(QString::fromStdString(options_.database.string()));
+  update_actions();
+}
+
+MainWindow::~MainWindow() = default;
+
+QString MainWindow::banner_text() const {
+  return banner_->isHidden() ? QString() : banner_->text();
+}
+
+void MainWindow::show_message(const QString& text, bool is_error) {
+  banner_->setText((is_error ? "⚠ " : "") + text);
+  banner_->setStyleSheet(is_error ? "background:#fdecea; color:#8b1a1a; padding:6px; "
+                                    "border:1px solid #f5c2c0; border-radius:3px;"
+                                  : "background:#e8f1fb; color:#0b3d6e; padding:6px; "
+                                    "border:1px solid #bcd6f2; border-radius:3px;");
+  banner_->show();
+  statusBar()->showMessage(text, 10000);
+}
+
+void MainWindow::update_actions() {
+  const bool open = device_bar_->device() != nullptr;
+  const bool in_session = session_ && session_->busy();
+  stop_session_->setEnabled(in_session);
+  const bool busy = acquirer_->busy() || in_session;
+  take_->setEnabled(open && !busy);
+  cancel_->setEnabled(busy);
+  device_bar_->set_busy(busy);
+  if (!open && !busy)
+    point_status_->setText("Open a device to take a point.");
+  else if (open && !busy && progress_->value() == 0)
+    point_status_->setText("Ready: press Take point.");
+}
+
+void MainWindow::set_acquiring(bool on) {
+  if (on) {
+    progress_->setValue(0);
+    point_status_->setText("Acquiring…");
+  }
+  update_actions();
+}
+
+void MainWindow::take_point() {
+  daq::Device* d = device_bar_->device();
+  if (!d) {
+    show_message("No device is open: choose 'mock' or a Comedi device and press Open.", true);
+    return;
+  }
+  const auto& cfg = d->config();
+  live_->start(LiveChannelPlot::channel_names(cfg.channels), cfg.scans, cfg.rate_hz);
+  progress_->setMaximum(static_cast<int>(cfg.scans));
+  if (!acquirer_->acquire(*d)) return;  // one point at a time
+  banner_->hide();
+  set_acquiring(true);
+}
+
+void MainWindow::cancel_point() {
+  if (!acquirer_->busy()) return;
+  acquirer_->cancel();
+  point_status_->setText("Cancelling…");
+}
+
+void MainWindow::point_done(std::shared_ptr<const daq::Point> point) {
+  set_acquiring(false);
+  const auto stats = point->stats;
+  channels_->setRowCount(static_cast<int>(stats.size()));
+  const QStringList names = LiveChannelPlot::channel_names(point->channels);
+  std::size_t out_of_range = 0;
+  for (int i = 0; i < static_cast<int>(stats.size()); ++i) {
+    const auto& s = stats[static_cast<std::size_t>(i)];
+    out_of_range += s.out_of_range;
+    auto cell = [&](int col, const QString& text) {
+      auto* item = new QTableWidgetItem(text);
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      channels_->setItem(i, col, item);
+    };
+    cell(0, i < 6 ? QString("l%1").arg(i + 1) : names.value(i));
+    cell(1, QString::number(s.mean_v, 'f', 4));
+    cell(2, QString::number(s.std_v * 1e3, 'f', 2));
+    cell(3, QString::number((s.max_v - s.min_v) * 1e3, 'f', 1));
+    cell(4, QString::number(s.out_of_range));
+  }
+  point_status_->setText(QString("Point taken: %1 scans at %2 Hz in %3 s.")
+                             .arg(point->scans)
+                             .arg(point->rate_hz)
+                             .arg(point->elapsed_s, 0, 'f', 1));
+  if (out_of_range > 0)
+    show_message(QString("%1 samples of this point were at the end of the converter's range "
+                         "(saturated): check the load-cell amplifiers and the input range.")
+                     .arg(out_of_range),
+                 true);
+  statusBar()->showMessage("Point taken.", 5000);
+  emit point_acquired(point);
+}
+
+void MainWindow::point_failed(const QString& message, bool cancelled) {
+  set_acquiring(false);
+  progress_->setValue(0);
+  if (cancelled) {
+    point_status_->setText("Point cancelled: nothing of it was kept.");
+    statusBar()->showMessage("Point cancelled.", 5000);
+    return;
+  }
+  point_status_->setText("The point failed and was discarded.");
+  show_message("The point was discarded. " + message, true);
+}
+
+void MainWindow::open_database(const QString& path) {
+  options_.database = path.toStdString();
+  if (!browser_->open_database(options_.database)) return;
+  // The tunnel tab follows the newest run: a recorder in another process shows up live.
+  const auto* runs = browser_->runs_table();
+  long long newest = 0;
+  for (int i = 0; i < runs->rowCount(); ++i)
+    newest = std::max(newest, runs->item(i, 0)->data(Qt::UserRole).toLongLong());
+  if (newest > 0) run_view_->show_run(options_.database, newest);
+}
+
+bool MainWindow::run_session_script(const QString& script) {
+  if (session_->busy() || acquirer_->busy()) {
+    show_message("A point or a session is in progress: stop it first.", true);
+    return false;
+  }
+  if (options_.database.empty()) {
+    const QString f = QFileDialog::getSaveFileName(this, "Database to store the session in", {},
+                                                   "TunnelLab databases (*.db)");
+    if (f.isEmpty()) return false;
+    options_.database = f.toStdString();
+  }
+  // The session opens the device itself (with the rig's consistent mock settings): the bar's
+  // device is closed first so that a board is never opened twice.
+  const QString device = device_bar_->device_name();
+  device_bar_->close_device();
+  SessionRunner::Request r;
+  r.script = script.toStdString();
+  r.database = options_.database;
+  r.device = device.toStdString();
+  // The mock sets its own speed, height and weights: no one needs to press OK for it. A real
+  // tunnel always asks (the session prompts for what a person must do).
+  r.interactive = device != "mock";
+  r.realtime_mock = false;
+  session_input_ = {};
+  session_input_.simulated = device == "mock";
+  run_view_->show_input(session_input_);
+  if (!session_->start(r)) return false;
+  banner_->hide();
+  point_status_->setText("Session running: " + script);
+  update_actions();
+  return true;
+}
+
+void MainWindow::stop_session() {
+  if (session_->busy()) {
+    session_->answer_prompt(false);
+    session_->stop();
+    point_status_->setText("Stopping the session after the point in progress…");
+  }
+}
+
+void MainWindow::open_calibration_wizard() {
+  if (acquirer_->busy() || session_->busy()) {
+    show_message("A point or a session is in progress: stop it first.", true);
+    return;
+  }
+  const QString device = device_bar_->device_name();
+  device_bar_->close_device();
+  auto* wizard = new CalibrationWizard(
+      "examples/sessions/calibration.toml",
+      options_.database.empty() ? "tunnellab.db" : options_.database, device.toStdString(), this);
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  connect(wizard, &QWizard::finished, this, [this] { browser_->refresh(); });
+  wizard->open();
+}
+
+}  // namespace tl::ui

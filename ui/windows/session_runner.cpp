@@ -1,0 +1,193 @@
+// The worker thread of a GUI session: loads the script, makes the device, runs tl::session.
+#include "ui/windows/session_runner.hpp"
+
+#include <QMetaObject>
+#include <QPointer>
+#include <sstream>
+
+#include "session/rig.hpp"
+#include "session/script.hpp"
+#include "session/session.hpp"
+#include "common/error.hpp"
+#include "daq/device_factory.hpp"
+#include "db/store.hpp"
+#include "ui/figures/number_format.hpp"
+
+namespace tl::ui {
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+// The report a balance engineer reads first: C, the residuals per component, the condition.
+std::string report_text(const calibration::CalibrationFile& file) {
+  const auto& r = file.report;
+  std::ostringstream out;
+  out << "Calibration matrix C (" << file.units.force << "/V, " << file.units.force << "·"
+      << file.units.length << "/V), " << r.cases << " cases; rms residual in % of the largest "
+      << "load applied on the component:\n";
+  for (int i = 0; i < 6; ++i) {
+    out << "  " << kLoadNames[static_cast<std::size_t>(i)];
+    for (int j = 0; j < 6; ++j) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, " %11.5f", r.C(i, j));
+      out << buf;
+    }
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "   rms residual %.3f %% of max load",
+                  r.residual_rms_percent(i));
+    out << buf << "\n";
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "Condition number of L: %.1f", r.condition);
+  out << buf;
+  if (r.has_leave_one_out) {
+    double worst = 0;
+    for (int i = 0; i < 6; ++i) worst = std::max(worst, r.loo_rms_percent(i));
+    std::snprintf(buf, sizeof buf, "\nLeave-one-out rms, worst component: %.3f %%", worst);
+    out << buf;
+  }
+  return out.str();
+}
+
+}  // namespace
+
+SessionRunner::SessionRunner(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<tl::session::PointReport>("tl::session::PointReport");
+  qRegisterMetaType<QVector<double>>("QVector<double>");
+}
+
+SessionRunner::~SessionRunner() {
+  stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+void SessionRunner::stop() {
+  if (thread_.joinable()) thread_.request_stop();
+  answered_cv_.notify_all();
+}
+
+void SessionRunner::answer_prompt(bool go_on) {
+  {
+    std::lock_guard lock(mutex_);
+    answered_ = true;
+    go_on_ = go_on;
+  }
+  answered_cv_.notify_all();
+}
+
+void SessionRunner::answer_number(std::optional<double> value) {
+  {
+    std::lock_guard lock(mutex_);
+    answered_ = true;
+    go_on_ = value.has_value();
+    number_ = value;
+  }
+  answered_cv_.notify_all();
+}
+
+bool SessionRunner::wait_for_answer(std::stop_token stop) {
+  std::unique_lock lock(mutex_);
+  answered_cv_.wait(lock, stop, [this] { return answered_; });
+  const bool ok = answered_ && go_on_ && !stop.stop_requested();
+  answered_ = false;
+  return ok;
+}
+
+void SessionRunner::run_session(const Request& request, std::stop_token stop, bool& complete,
+                                qlonglong& id, QString& kind, QString& summary, QString& report) {
+  session::SessionScript script = session::load_session_script(request.script);
+  session::SessionHeader& h = script.header;
+  if (!request.device.empty()) h.device = request.device;
+  h.interactive = request.interactive;
+
+  daq::DeviceOptions options;
+  options.mock = session::consistent_mock_config(h.mock, h.rig);
+  options.mock.realtime = request.realtime_mock;
+  auto device = daq::make_device(h.device, options);
+  auto* mock = dynamic_cast<daq::MockTunnel*>(device.get());
+  db::OpenOptions create;
+  create.mode = db::OpenMode::CreateOrOpen;
+  db::Store store(request.database, create);
+
+  session::Observer obs;
+  obs.message = [this](const std::string& s) { emit message(q(s)); };
+  obs.progress = [this](const daq::Progress& p) {
+    emit progress(p.scans_done, p.scans_total,
+                  QVector<double>(p.last_scan_v.begin(), p.last_scan_v.end()));
+  };
+  obs.point_done = [this](const session::PointReport& r) { emit point_done(r); };
+  obs.prompt = [this, stop](const std::string& what) {
+    emit prompt(q(what));
+    return wait_for_answer(stop);
+  };
+  obs.ask_number = [this, stop](const std::string& what) -> std::optional<double> {
+    emit number_wanted(q(what));
+    if (!wait_for_answer(stop)) return std::nullopt;
+    std::lock_guard lock(mutex_);
+    return number_;
+  };
+
+  session::Session s({store, *device, mock}, h, obs, stop);
+  session::Outcome out;
+  if (auto* c = std::get_if<session::CalibrationScript>(&script.body)) {
+    kind = "calibration";
+    calibration::CalibrationFile file;
+    out = s.calibrate(*c, &file);
+    if (out.complete) report = q(report_text(file));
+  } else if (auto* t = std::get_if<session::TareScript>(&script.body)) {
+    kind = "tare";
+    out = s.tare(*t);
+  } else {
+    kind = "run";
+    out = s.measure(std::get<session::RunScript>(script.body));
+  }
+  complete = out.complete;
+  id = out.id;
+  summary = q(out.summary);
+}
+
+bool SessionRunner::start(const Request& request) {
+  if (busy_) return false;
+  if (thread_.joinable()) thread_.join();
+  busy_ = true;
+  answered_ = false;
+  QPointer<SessionRunner> self(this);
+  thread_ = std::jthread([this, self, request](std::stop_token stop) {
+    auto later = [this, self](auto f) {
+      QMetaObject::invokeMethod(
+          this,
+          [self, f] {
+            if (!self) return;
+            self->busy_ = false;
+            f();
+          },
+          Qt::QueuedConnection);
+    };
+    // Everything the session opened (device, store) is closed before the GUI hears that it
+    // ended: the database is free for the next connection the moment finished() arrives.
+    bool complete = false;
+    qlonglong id = 0;
+    QString kind, summary, report, error;
+    bool bad_input = false;
+    try {
+      run_session(request, stop, complete, id, kind, summary, report);
+    } catch (const tl::InputError& e) {
+      error = q(e.what());
+      bad_input = true;
+    } catch (const std::exception& e) {
+      error = q(e.what());
+    }
+    if (!error.isEmpty())
+      later([this, error, bad_input] {
+        last_failure_was_bad_input_ = bad_input;
+        emit failed(error);
+      });
+    else
+      later([this, complete, id, kind, summary, report] {
+        emit finished(complete, id, kind, summary, report);
+      });
+  });
+  return true;
+}
+
+}  // namespace tl::ui
