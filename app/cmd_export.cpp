@@ -1,6 +1,5 @@
 // tunnellab export: the coefficient table of one run or all runs, as CSV or JSON.
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -9,6 +8,7 @@
 #include "session/export_table.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "db/database.hpp"
 
 namespace {
 
@@ -36,10 +36,7 @@ void refuse_to_overwrite_a_database(const std::string& out, const std::string& d
   if (fs::equivalent(out, db, ec))
     throw tl::InputError("", 0, option,
                          out + " is the database being exported; give the table another name");
-  std::ifstream in(out, std::ios::binary);
-  char magic[16] = {};
-  in.read(magic, sizeof magic);
-  if (in.gcount() == 16 && std::string(magic, 16) == std::string("SQLite format 3\0", 16))
+  if (tl::db::has_sqlite_header(out))
     throw tl::InputError("", 0, option,
                          out +
                              " is an SQLite database; an export will not replace it (give "

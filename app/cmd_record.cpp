@@ -1,17 +1,16 @@
 // tunnellab record: run a session script (calibration, tare or measurement) and store it.
-#include <filesystem>
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/command.hpp"
 #include "app/progress_bar.hpp"
 #include "session/format.hpp"
 #include "session/rig.hpp"
 #include "session/script.hpp"
-#include "session/session.hpp"
+#include "session/run_session.hpp"
 #include "app/stop_on_signal.hpp"
-#include "daq/device_factory.hpp"
-#include "db/store.hpp"
 
 namespace {
 
@@ -42,95 +41,66 @@ void print_point(const tl::session::PointReport& r, const tl::session::SpeedUnit
   std::cout << line << std::endl;
 }
 
-// True when the store holds no calibration, fit or run: a new database a refused session made.
-bool holds_no_session(tl::db::Store& store) {
-  using tl::db::FitKind;
-  if (!store.runs().empty() || !store.calibrations().empty()) return false;
-  for (FitKind k : {FitKind::WindowDeflection, FitKind::TunnelSpeed, FitKind::Zero})
-    if (store.latest_fit(k)) return false;
-  return true;
-}
-
-void remove_database_files(const std::string& db) {
-  std::error_code ec;
-  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
-    std::filesystem::remove(db + suffix, ec);
-}
-
-void record_into(tl::db::Store& store, const RecordOptions& o, tl::session::SessionScript& script,
-                 tl::daq::Device& device, tl::daq::MockTunnel* mock);
-
-void run_record(const RecordOptions& o) {
+// The calibration report after a calibration session: C with each row's residual.
+void print_calibration(const tl::calibration::CalibrationFile& file) {
   using namespace tl;
-  session::SessionScript script = session::load_session_script(o.script);
-  session::SessionHeader& h = script.header;
-  if (!o.device.empty()) h.device = o.device;
-  if (o.seed >= 0) h.mock.config.seed = static_cast<std::uint64_t>(o.seed);
-
-  daq::DeviceOptions dev_opts;
-  dev_opts.mock = session::consistent_mock_config(h.mock, h.rig);
-  std::unique_ptr<daq::Device> device = daq::make_device(h.device, dev_opts);
-  auto* mock = dynamic_cast<daq::MockTunnel*>(device.get());
-  if (mock)
-    std::cout << "device: mock tunnel (simulated data, seed " << h.mock.config.seed << ")\n";
-  else
-    std::cout << "device: " << h.device << "\n";
-
-  // A session refused or stopped before it stored anything leaves no new database behind: a
-  // typo at 2 a.m. must not litter the folder with empty notebooks.
-  const bool created = !std::filesystem::exists(o.db);
-  db::OpenOptions db_opts;
-  db_opts.mode = db::OpenMode::CreateOrOpen;
-  auto store = std::make_unique<db::Store>(o.db, db_opts);
-  try {
-    record_into(*store, o, script, *device, mock);
-  } catch (...) {
-    bool empty = false;
-    try {
-      empty = created && holds_no_session(*store);
-    } catch (...) {
-      // The store itself failed: keep the file, and report the first error, not this one.
-    }
-    if (empty) {
-      store.reset();
-      remove_database_files(o.db);
-    }
-    throw;
+  const auto& r = file.report;
+  std::cout << "calibration matrix C (" << file.units.force << "/V, " << file.units.force << "·"
+            << file.units.length << "/V):\n";
+  for (int i = 0; i < 6; ++i) {
+    std::cout << "  " << kLoadNames[i];
+    for (int j = 0; j < 6; ++j) std::cout << "  " << session::format_fixed(r.C(i, j), 5);
+    std::cout << "   rms residual " << session::format_fixed(r.residual_rms_percent(i), 3)
+              << " % of max load\n";
   }
+  std::cout << "condition number of L: " << session::format_fixed(r.condition, 1) << "\n";
 }
 
-void record_into(tl::db::Store& store, const RecordOptions& o, tl::session::SessionScript& script,
-                 tl::daq::Device& device, tl::daq::MockTunnel* mock) {
-  using namespace tl;
-  session::SessionHeader& h = script.header;
+// The operator at the terminal: news, the progress bar, the point lines (speeds in the script's
+// unit, known once it has been read) and the prompts.
+class Terminal {
+ public:
+  explicit Terminal(bool quiet) : quiet_(quiet) {}
 
-  app::ProgressBar bar;
-  session::Observer obs;
-  std::size_t point_index = 0;
-  obs.message = [&](const std::string& s) {
-    bar.clear();
-    if (!o.quiet) std::cout << s << std::endl;
-  };
-  obs.progress = [&](const daq::Progress& p) {
-    bar.show(p.scans_done, p.scans_total,
-             "point " + std::to_string(point_index + 1) + ": " + std::to_string(p.scans_done) +
-                 "/" + std::to_string(p.scans_total) + " scans");
-  };
-  obs.point_done = [&](const session::PointReport& r) {
-    bar.clear();
-    point_index = static_cast<std::size_t>(r.index);
-    print_point(r, h.rig.speed_unit);
-  };
-  obs.prompt = [&](const std::string& what) {
-    bar.clear();
-    std::cout << ">> " << what << "; press Enter when done (q to stop): " << std::flush;
-    std::string line;
-    if (!std::getline(std::cin, line)) return false;
-    return line != "q" && line != "Q";
-  };
-  obs.ask_number = [&](const std::string& what) -> std::optional<double> {
+  void started(const tl::session::SessionStart& s) {
+    std::cout << "device: " << s.device << "\n";
+    speed_unit_ = s.header.rig.speed_unit;
+  }
+
+  tl::session::Observer observer() {
+    using namespace tl;
+    session::Observer obs;
+    obs.message = [this](const std::string& s) {
+      bar_.clear();
+      if (!quiet_) std::cout << s << std::endl;
+    };
+    obs.progress = [this](const daq::Progress& p) {
+      bar_.show(p.scans_done, p.scans_total,
+                "point " + std::to_string(point_index_ + 1) + ": " +
+                    std::to_string(p.scans_done) + "/" + std::to_string(p.scans_total) + " scans");
+    };
+    obs.point_done = [this](const session::PointReport& r) {
+      bar_.clear();
+      point_index_ = static_cast<std::size_t>(r.index);
+      print_point(r, speed_unit_);
+    };
+    obs.prompt = [this](const std::string& what) {
+      bar_.clear();
+      std::cout << ">> " << what << "; press Enter when done (q to stop): " << std::flush;
+      std::string line;
+      if (!std::getline(std::cin, line)) return false;
+      return line != "q" && line != "Q";
+    };
+    obs.ask_number = [this](const std::string& what) { return ask_number(what); };
+    return obs;
+  }
+
+  void clear() { bar_.clear(); }
+
+ private:
+  std::optional<double> ask_number(const std::string& what) {
     for (;;) {
-      bar.clear();
+      bar_.clear();
       std::cout << ">> " << what << " (q to stop): " << std::flush;
       std::string line;
       if (!std::getline(std::cin, line) || line == "q" || line == "Q") return std::nullopt;
@@ -142,34 +112,31 @@ void record_into(tl::db::Store& store, const RecordOptions& o, tl::session::Sess
       }
       std::cout << "   '" << line << "' is not a number; try again\n";
     }
-  };
-
-  app::StopOnSignal stop_signals;  // not "signals": a Qt keyword macro
-  session::Session s({store, device, mock}, h, obs, stop_signals.token());
-  session::Outcome out;
-  if (auto* c = std::get_if<session::CalibrationScript>(&script.body)) {
-    calibration::CalibrationFile file;
-    out = s.calibrate(*c, &file);
-    if (out.complete) {
-      const auto& r = file.report;
-      std::cout << "calibration matrix C (" << file.units.force << "/V, " << file.units.force << "·"
-                << file.units.length << "/V):\n";
-      for (int i = 0; i < 6; ++i) {
-        std::cout << "  " << kLoadNames[i];
-        for (int j = 0; j < 6; ++j) std::cout << "  " << session::format_fixed(r.C(i, j), 5);
-        std::cout << "   rms residual " << session::format_fixed(r.residual_rms_percent(i), 3)
-                  << " % of max load\n";
-      }
-      std::cout << "condition number of L: " << session::format_fixed(r.condition, 1) << "\n";
-    }
-  } else if (auto* t = std::get_if<session::TareScript>(&script.body)) {
-    out = s.tare(*t);
-  } else {
-    out = s.measure(std::get<session::RunScript>(script.body));
   }
-  bar.clear();
-  std::cout << out.summary << std::endl;
-  if (!out.complete) throw CLI::RuntimeError(3);
+
+  bool quiet_;
+  tl::app::ProgressBar bar_;
+  tl::session::SpeedUnit speed_unit_;
+  std::size_t point_index_ = 0;
+};
+
+void run_record(const RecordOptions& o) {
+  using namespace tl;
+  session::SessionRequest request;
+  request.script = o.script;
+  request.database = o.db;
+  request.device = o.device;
+  if (o.seed >= 0) request.seed = static_cast<std::uint64_t>(o.seed);
+
+  Terminal terminal(o.quiet);
+  app::StopOnSignal stop_signals;  // not "signals": a Qt keyword macro
+  const session::SessionResult result =
+      session::run_session(request, terminal.observer(), stop_signals.token(),
+                           [&](const session::SessionStart& s) { terminal.started(s); });
+  if (result.calibration) print_calibration(*result.calibration);
+  terminal.clear();
+  std::cout << result.outcome.summary << std::endl;
+  if (!result.outcome.complete) throw CLI::RuntimeError(3);
 }
 
 void add_record_command(CLI::App& top) {

@@ -6,6 +6,7 @@
 
 #include "common/load.hpp"
 #include "common/units.hpp"
+#include "common/rig_defaults.hpp"
 
 namespace tl::calibration {
 
@@ -17,7 +18,7 @@ inline Load6 zero_corrected(const Load6& volts, const Load6& zero_volts) {
 
 // The manometer on the pressure tap in the end of the mounting shaft.
 struct Manometer {
-  double fluid_density = units::kWaterDensity;  // kg/m³ (water by default)
+  double fluid_density = rig_defaults::kManometerFluidDensity;  // kg/m³ (water by default)
   double height_unit = units::kInch;            // m per unit of h and h0 (inches by default)
   double gravity = units::kGravity;             // m/s²
 };

@@ -7,6 +7,7 @@
 #include "calibration/dynamometer.hpp"
 #include "calibration/matrix_fit.hpp"
 #include "common/load.hpp"
+#include "common/rig_defaults.hpp"
 
 namespace tl::calibration {
 
@@ -28,7 +29,7 @@ struct PointInput {
   Manometer manometer;
   double h = 0.0, h0 = 0.0;  // manometer heights in manometer.height_unit
   double sigma_h = 0.0, sigma_h0 = 0.0;
-  double shaft_radius = 0.75 * units::kInch;  // the 1-1/2 inch shaft of §5.6
+  double shaft_radius = rig_defaults::kShaftRadius;
 
   Uncertain speed;  // tunnel speed U, m/s (> 0)
   std::optional<DeflectionFit> deflection;
@@ -36,7 +37,7 @@ struct PointInput {
   DynamometerFrame frame;
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
 
-  double rho = 998.2;       // water density, kg/m³
+  double rho = rig_defaults::kWaterDensity;  // water density, kg/m³
   double area = 0.0;        // S, frontal area, m²
   double length = 0.0;      // L, body length, m
   double gap_over_d = 0.0;  // carried through to the result

@@ -13,7 +13,6 @@ inline constexpr double kPoundInch = kPound * kInch;  // N·m
 inline constexpr double kSlug = 14.593902937206;      // kg
 inline constexpr double kSlugPerCubicFoot = kSlug / (kFoot * kFoot * kFoot);  // kg/m³
 inline constexpr double kGravity = 9.80665;           // m/s², standard gravity
-inline constexpr double kWaterDensity = 998.2;        // kg/m³ at 20 °C (manometer fluid default)
 
 // Length of one named unit in metres: "m", "ft", "in" (also "mm", "cm").
 inline std::optional<double> length_unit(std::string_view name) {

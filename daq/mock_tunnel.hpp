@@ -10,6 +10,7 @@
 
 #include "common/load.hpp"
 #include "daq/device.hpp"
+#include "common/rig_defaults.hpp"
 
 namespace tl::daq {
 
@@ -73,12 +74,12 @@ struct MockConfig {
 
   // Shaft pressure: ΔP = −k_p·½ρU² at the end of the mounting shaft; ΔF = sign·ΔP·π r² on one
   // balance component (thesis §5.10). The manometer reads h − h0 = ΔP/(ρ_m g).
-  double water_density = 998.2;        // ρ, kg/m³
+  double water_density = rig_defaults::kWaterDensity;  // ρ, kg/m³
   double pressure_coefficient = 0.79;  // k_p: thesis, 24 ft/s gives h − h0 ≈ −85 in of water
   double shaft_radius_m = 0.0127;
   int shaft_component = 2;  // 0..5 = Fx..Mz; Fz by default
   double shaft_sign = 1.0;
-  double manometer_density = 998.2;  // ρ_m of the manometer fluid (water)
+  double manometer_density = rig_defaults::kManometerFluidDensity;  // ρ_m
   double manometer_noise_m = 1e-3;   // σ of one manometer reading
 
   // Window deflection (thesis §5.12): a U² + b U + c added to Fz, U the effective speed.

@@ -29,6 +29,18 @@ std::string hex32(std::int64_t value) {
   return text;
 }
 
+}  // namespace
+
+bool has_sqlite_header(const fs::path& path) {
+  static constexpr char kMagic[16] = "SQLite format 3";  // 15 characters and a NUL
+  char header[16] = {};
+  std::ifstream in(path, std::ios::binary);
+  in.read(header, sizeof header);
+  return in.gcount() == sizeof header && std::memcmp(header, kMagic, sizeof header) == 0;
+}
+
+namespace {
+
 // Looks at an existing file without writing to it and returns its schema version, or refuses
 // it. The SQLite header is checked by hand first, so a file that is not SQLite at all is never
 // handed to SQLite.
@@ -38,16 +50,10 @@ int inspect_existing(const fs::path& path) {
   const auto size = fs::file_size(path, ec);
   if (ec) refuse(path, "cannot be read (" + ec.message() + ")");
   if (size == 0) refuse(path, "is empty, not a TunnelLab database");
-  {
-    static constexpr char kMagic[16] = "SQLite format 3";  // 15 characters and a NUL
-    char header[16] = {};
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-      refuse(path, std::string("cannot be opened for reading (") + std::strerror(errno) + ")");
-    in.read(header, sizeof header);
-    if (in.gcount() != sizeof header || std::memcmp(header, kMagic, sizeof header) != 0)
-      refuse(path, "is not a TunnelLab database (it is not an SQLite database file)");
-  }
+  if (!std::ifstream(path, std::ios::binary))
+    refuse(path, std::string("cannot be opened for reading (") + std::strerror(errno) + ")");
+  if (!has_sqlite_header(path))
+    refuse(path, "is not a TunnelLab database (it is not an SQLite database file)");
   try {
     SQLite::Database probe(path.string(), SQLite::OPEN_READONLY);
     const auto app_id = probe.execAndGet("PRAGMA application_id").getInt64();

@@ -75,4 +75,8 @@ class Database {
 // The schema version this program writes (PRAGMA user_version).
 int current_schema_version();
 
+// Whether the file begins with SQLite's 16-byte header ("SQLite format 3" and a NUL); false
+// when it cannot be read or is shorter. It reads the header only and never opens the database.
+bool has_sqlite_header(const std::filesystem::path& path);
+
 }  // namespace tl::db

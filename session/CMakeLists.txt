@@ -1,14 +1,22 @@
 # tl_session: tunnel sessions for the command line and the GUI alike (no Qt here): scripts, the
 # rig, the run configuration, acquire -> reduce -> store -> predict, reprocessing, export.
 add_library(tl_session STATIC
+  calibration_session.cpp
   crossflow.cpp
   export_table.cpp
+  measurement_session.cpp
+  mock_loads.cpp
+  point_reduction.cpp
   predictor.cpp
   records.cpp
   reprocess.cpp
   rig.cpp
+  run_configuration.cpp
+  run_session.cpp
   script.cpp
   session.cpp
+  session_context.cpp
+  tare_session.cpp
   tunnel.cpp
 )
 target_link_libraries(tl_session PUBLIC tl_common tl_model tl_calibration tl_daq tl_db

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "session/run_configuration.hpp"
 
 namespace tl::session {
 
@@ -22,14 +23,9 @@ std::vector<ExportRow> export_rows(db::Store& store, std::optional<db::Id> run_i
   std::vector<ExportRow> rows;
   for (const auto& run : runs) {
     const auto vehicle = store.vehicle(run.vehicle_id);
-    int nt = 0, nx = 0;
-    try {
-      const auto config = nlohmann::json::parse(run.configuration_json);
-      nt = config.at("panels_nt").get<int>();
-      nx = config.at("panels_nx").get<int>();
-    } catch (const nlohmann::json::exception&) {
-      // A run recorded without a panel count has no predictions to look up.
-    }
+    // A run recorded without a panel count has no predictions to look up.
+    const auto panels = recorded_panel_count(run.configuration_json);
+    const int nt = panels ? panels->around : 0, nx = panels ? panels->along : 0;
     for (const auto& rp : store.reduced_points(run.id)) {
       if (rp.point.kind != db::PointKind::Measurement || !rp.reduction) continue;
       const auto& p = rp.point;

@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "session/point_reduction.hpp"
 #include "session/records.hpp"
+#include "session/run_configuration.hpp"
 #include "calibration/calibration_file.hpp"
 #include "calibration/corrections.hpp"
 #include "calibration/reduction.hpp"
 #include "common/error.hpp"
-#include "common/units.hpp"
+#include "common/rig_defaults.hpp"
 
 namespace tl::session {
 namespace {
@@ -20,58 +22,15 @@ namespace {
 namespace cal = tl::calibration;
 using nlohmann::json;
 
-// The reduction settings a session writes into the run's configuration_json under "reduction".
-struct Settings {
-  double dynamometer_depth_m = 0;  // wall to dynamometer centre (required)
-  double shaft_radius_m = 0.75 * tl::units::kInch;
-  double manometer_fluid_density_kgm3 = tl::units::kWaterDensity;
-  double speed_sigma_mps = 0;                  // run-wide: runs recorded before 2026-12-13
-  std::optional<double> speed_sigma_relative;  // of a speed given directly, per point
-  double manometer_sigma_m = 0;                // one reading's standard uncertainty
-  Eigen::Vector3d pivot_m = Eigen::Vector3d::Zero();
-  std::optional<double> water_density_kgm3;
-};
-
-Settings settings_of(const db::RunRecord& run) {
+// The run's reduction settings, as its recorder reduced with them.
+ReductionSettings settings_of(const db::RunRecord& run) {
   const std::string where = "run " + std::to_string(run.id) + " configuration_json";
-  json doc;
-  try {
-    doc = json::parse(run.configuration_json);
-  } catch (const std::exception& e) {
-    throw tl::InputError(where, 0, "", std::string("is not JSON: ") + e.what());
-  }
-  if (!doc.contains("reduction") || !doc["reduction"].is_object())
+  const RunConfiguration config = parse_run_configuration(run.configuration_json, where);
+  if (!config.reduction)
     throw tl::InputError(where, 0, "reduction",
                          "missing: the run was recorded without its reduction settings "
                          "(dynamometer_depth_m, ...), so it cannot be reduced again");
-  const json& r = doc["reduction"];
-  auto number = [&](const char* key, std::optional<double> fallback) -> double {
-    if (!r.contains(key)) {
-      if (fallback) return *fallback;
-      throw tl::InputError(where, 0, std::string("reduction.") + key, "missing");
-    }
-    if (!r[key].is_number() || !std::isfinite(r[key].get<double>()))
-      throw tl::InputError(where, 0, std::string("reduction.") + key, "expected a finite number");
-    return r[key].get<double>();
-  };
-  Settings s;
-  s.dynamometer_depth_m = number("dynamometer_depth_m", std::nullopt);
-  s.shaft_radius_m = number("shaft_radius_m", s.shaft_radius_m);
-  s.manometer_fluid_density_kgm3 =
-      number("manometer_fluid_density_kgm3", s.manometer_fluid_density_kgm3);
-  s.speed_sigma_mps = number("speed_sigma_mps", 0.0);
-  if (r.contains("speed_sigma_relative"))
-    s.speed_sigma_relative = number("speed_sigma_relative", {});
-  s.manometer_sigma_m = number("manometer_sigma_m", 0.0);
-  if (r.contains("water_density_kgm3")) s.water_density_kgm3 = number("water_density_kgm3", {});
-  if (r.contains("pivot_m")) {
-    const json& p = r["pivot_m"];
-    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
-        !p[2].is_number())
-      throw tl::InputError(where, 0, "reduction.pivot_m", "expected [x, y, z] in metres");
-    s.pivot_m = {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
-  }
-  return s;
+  return *config.reduction;
 }
 
 // The balance: the full calibration document when the record carries one (C with the
@@ -122,6 +81,11 @@ tl::Load6 first_six(const std::vector<double>& v, const db::PointRecord& p) {
   return tl::Load6(v.data());
 }
 
+CellReading cells_of(const db::PointRecord& p) {
+  const auto stats = db::channel_statistics(p.raw);
+  return {first_six(stats.mean_v, p), first_six(stats.sem_v, p)};
+}
+
 }  // namespace
 
 Reprocessing reprocess_run(db::Store& store, db::Id run_id, db::Id calibration_id,
@@ -130,12 +94,14 @@ Reprocessing reprocess_run(db::Store& store, db::Id run_id, db::Id calibration_i
   result.plan = store.reprocess_plan(run_id, calibration_id, fits);
   const auto& plan = result.plan;
   if (plan.points.empty()) return result;
-  const Settings settings = settings_of(plan.run);
-  const cal::Balance balance = balance_of(plan.calibration, result.calibration_has_statistics);
-  const auto deflection = deflection_of(plan.fits);
-  std::optional<TunnelSpeedFit> tunnel;
+  ReductionBasis basis;
+  basis.settings = settings_of(plan.run);
+  basis.balance = balance_of(plan.calibration, result.calibration_has_statistics);
+  basis.deflection = deflection_of(plan.fits);
   for (const auto& f : plan.fits)
-    if (f.kind == db::FitKind::TunnelSpeed) tunnel = tunnel_speed_from_record(f);
+    if (f.kind == db::FitKind::TunnelSpeed) basis.tunnel = tunnel_speed_from_record(f);
+  basis.area_m2 = plan.vehicle.frontal_area_m2;
+  basis.length_m = plan.vehicle.length_m;
   std::vector<db::Id> used_fits;
   for (const auto& f : plan.fits) used_fits.push_back(f.id);
 
@@ -145,42 +111,26 @@ Reprocessing reprocess_run(db::Store& store, db::Id run_id, db::Id calibration_i
       throw tl::InputError("run " + std::to_string(run_id), 0,
                            "point " + std::to_string(p.sequence),
                            "has no zero point before it to subtract");
-    const auto now = db::channel_statistics(p.raw);
-    const auto zero = db::channel_statistics(rp.zero->raw);
-    cal::PointInput in;
-    in.volts = first_six(now.mean_v, p);
-    in.volts_sem = first_six(now.sem_v, p);
-    in.zero_volts = first_six(zero.mean_v, *rp.zero);
-    in.zero_sem = first_six(zero.sem_v, *rp.zero);
-    in.balance = balance;
-    in.manometer.fluid_density = settings.manometer_fluid_density_kgm3;
-    in.manometer.height_unit = 1.0;  // the database stores h and h0 in metres
-    in.h = p.manometer_h_m;
-    in.h0 = p.manometer_h0_m;
-    in.sigma_h = in.sigma_h0 = settings.manometer_sigma_m;
-    in.shaft_radius = settings.shaft_radius_m;
-    // The speed's uncertainty as the recorder had it: through the tunnel's RPM line for an RPM
-    // point, relative to the speed for one given directly.
-    double speed_sigma = settings.speed_sigma_mps;
-    if (p.rpm > 0 && tunnel)
-      speed_sigma = tunnel->line.speed_sigma(p.rpm, tunnel->rpm_sigma);
-    else if (settings.speed_sigma_relative)
-      speed_sigma = *settings.speed_sigma_relative * p.speed_mps;
-    in.speed = {p.speed_mps, speed_sigma};
-    in.deflection = deflection;
-    in.frame = cal::DynamometerFrame::behind_wall(p.height_m, settings.dynamometer_depth_m);
-    in.pivot = settings.pivot_m;
-    if (settings.water_density_kgm3)
-      in.rho = *settings.water_density_kgm3;
+    PointMeasurement m;
+    m.now = cells_of(p);
+    m.zero = cells_of(*rp.zero);
+    m.h_m = p.manometer_h_m;
+    m.h0_m = p.manometer_h0_m;
+    m.speed_mps = p.speed_mps;
+    m.rpm = p.rpm;
+    m.height_m = p.height_m;
+    m.gap_over_d = p.gap_over_d;
+    m.pitch_rad = p.pitch_rad;
+    // The water's density as the run recorded it; an old run without it keeps the density the
+    // point was reduced with before.
+    double rho = rig_defaults::kWaterDensity;
+    if (basis.settings.water_density_kgm3)
+      rho = *basis.settings.water_density_kgm3;
     else if (rp.current && std::isfinite(rp.current->density_kgm3))
-      in.rho = rp.current->density_kgm3;  // the density the point was reduced with before
-    in.area = plan.vehicle.frontal_area_m2;
-    in.length = plan.vehicle.length_m;
-    in.gap_over_d = p.gap_over_d;
-    in.pitch = p.pitch_rad;
-    const cal::ReducedPoint out = cal::reduce_point(in);
+      rho = rp.current->density_kgm3;
+    const cal::ReducedPoint out = cal::reduce_point(point_input(basis, m, rho));
 
-    db::ReductionRecord r = reduction_record(out, p.speed_mps, in.rho);
+    db::ReductionRecord r = reduction_record(out, p.speed_mps, rho);
     r.point_id = p.id;
     r.calibration_id = plan.calibration.id;
     r.fit_ids = used_fits;

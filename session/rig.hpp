@@ -8,6 +8,7 @@
 #include "calibration/dynamometer.hpp"
 #include "common/toml_table.hpp"
 #include "daq/mock_tunnel.hpp"
+#include "common/rig_defaults.hpp"
 
 namespace tl::session {
 
@@ -21,8 +22,8 @@ SpeedUnit speed_unit(const std::string& name, const std::string& file = {}, int 
 
 // Everything about the rig that the reduction and the mock tunnel must agree on. SI inside.
 struct RigConfig {
-  double water_density = 998.2;         // kg/m³ (fresh water at 20 °C)
-  double shaft_radius = 0.75 * 0.0254;  // m: the 1-1/2 in mounting shaft (§5.6)
+  double water_density = rig_defaults::kWaterDensity;  // kg/m³
+  double shaft_radius = rig_defaults::kShaftRadius;    // m
   double dynamometer_depth = 0.15;      // m: wall to dynamometer centre along the shaft
   Eigen::Matrix3d dynamometer_rotation = calibration::DynamometerFrame::default_rotation();
   calibration::Manometer manometer;   // water, inches by default

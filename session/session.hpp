@@ -1,16 +1,15 @@
 // A tunnel session: calibration, tare or measurement run — acquire, reduce, store, predict.
+// The session kinds live in their own files (calibration_session.cpp, tare_session.cpp,
+// measurement_session.cpp) and share session_context.hpp.
 #pragma once
 
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <stop_token>
 #include <vector>
 
 #include "session/observer.hpp"
-#include "session/predictor.hpp"
 #include "session/script.hpp"
-#include "session/tunnel.hpp"
 #include "calibration/calibration_file.hpp"
 #include "daq/device.hpp"
 #include "daq/mock_tunnel.hpp"
@@ -35,6 +34,8 @@ struct Bench {
   daq::MockTunnel* mock = nullptr;
 };
 
+class SessionContext;
+
 class Session {
  public:
   Session(Bench bench, SessionHeader header, Observer observer, std::stop_token stop = {});
@@ -55,42 +56,7 @@ class Session {
   Outcome measure(const RunScript& script);
 
  private:
-  struct Acquired;
-  std::optional<Acquired> acquire(const std::string& what);
-  // The calibration a session uses and its id; a calibration file not yet in the store comes
-  // back with id 0 and its record in `to_store`, for the caller to store once nothing can
-  // refuse the session any more.
-  calibration::CalibrationFile resolve_calibration(const StoredRef& ref, db::Id* id,
-                                                   std::optional<db::CalibrationRecord>* to_store);
-
-  Bench bench_;
-  SessionHeader header_;
-  Observer observer_;
-  std::stop_token stop_;
-  std::unique_ptr<Tunnel> tunnel_;
-};
-
-// The mock tunnel's true hydrodynamic load for a session: the potential-flow prediction of the
-// configuration the model is in, plus the viscous cross-flow term, as the balance sees it.
-// Predictions are registered by the session before the tunnel is set to them. It keeps copies
-// of what it needs, and the mock's load function shares its ownership: the function stays
-// valid however long the mock keeps it.
-class MockLoads : public std::enable_shared_from_this<MockLoads> {
- public:
-  MockLoads(const Predictor& predictor, const SessionHeader& header);
-  void add(double wall_height, double pitch, const Load6& per_q);
-  daq::LoadFunction function();
-
-  // The load on wall axes about the pivot that the mock puts on the model (no rig effects).
-  Load6 model_load(const daq::TunnelState& state) const;
-
- private:
-  model::Profile profile_;
-  Eigen::Vector3d pivot_;
-  RigConfig rig_;
-  MockSettings mock_;
-  mutable std::mutex mutex_;  // the session adds while the mock's thread may read
-  std::vector<std::tuple<double, double, Load6>> table_;
+  std::unique_ptr<SessionContext> ctx_;
 };
 
 }  // namespace tl::session

@@ -11,7 +11,7 @@ add_library(tl_figures STATIC
   figures/run_figures.cpp
   figures/run_source.cpp
 )
-target_link_libraries(tl_figures PUBLIC tl_common tl_model tl_db PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(tl_figures PUBLIC tl_common tl_model tl_db tl_session)
 
 # tl_ui: the Qwt plots and the Qt Widgets windows (live view, browser, calibration wizard).
 add_library(tl_ui STATIC

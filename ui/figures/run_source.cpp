@@ -3,39 +3,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string_view>
 
 #include "common/error.hpp"
 #include "db/queries.hpp"
 #include "model/geometry/panel_count.hpp"
+#include "session/run_configuration.hpp"
 
 namespace tl::ui {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-std::optional<PanelCount> find_panels(const nlohmann::json& j) {
-  if (j.is_object()) {
-    const auto nt = j.find("panels_nt"), nx = j.find("panels_nx");
-    if (nt != j.end() && nx != j.end() && nt->is_number_integer() && nx->is_number_integer())
-      return PanelCount{nt->get<int>(), nx->get<int>()};
-    // Runs recorded before tl::session wrote panels_nt/panels_nx: "panels": {"around", "along"}.
-    if (const auto p = j.find("panels"); p != j.end() && p->is_object()) {
-      const auto around = p->find("around"), along = p->find("along");
-      if (around != p->end() && along != p->end() && around->is_number_integer() &&
-          along->is_number_integer())
-        return PanelCount{around->get<int>(), along->get<int>()};
-    }
-    for (const auto& [key, value] : j.items())
-      if (auto p = find_panels(value)) return p;
-  } else if (j.is_array()) {
-    for (const auto& value : j)
-      if (auto p = find_panels(value)) return p;
-  }
-  return std::nullopt;
-}
 
 }  // namespace
 
@@ -45,10 +24,9 @@ PanelCount parse_panel_count(const std::string& text, const std::string& field) 
 }
 
 std::optional<PanelCount> recorded_panel_count(const std::string& configuration_json) {
-  if (configuration_json.empty()) return std::nullopt;
-  const auto j = nlohmann::json::parse(configuration_json, nullptr, false);
-  if (j.is_discarded()) return std::nullopt;
-  return find_panels(j);
+  const auto p = session::recorded_panel_count(configuration_json);
+  if (!p) return std::nullopt;
+  return PanelCount{p->around, p->along};
 }
 
 RunFigureInput run_input(const db::RunRecord& run, const std::vector<db::ReducedPoint>& points) {

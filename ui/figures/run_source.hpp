@@ -21,9 +21,7 @@ struct PanelCount {
 // "24x40" (or "24×40") -> {24, 40}; throws tl::InputError naming `field` otherwise.
 PanelCount parse_panel_count(const std::string& text, const std::string& field = "--panels");
 
-// The panel count a run recorded in its configuration JSON: the first object (depth first)
-// holding integer "panels_nt" and "panels_nx", or a "panels" object with "around" and "along"
-// (as tl::session records it); nothing otherwise.
+// The panel count a run recorded in its configuration JSON (session::recorded_panel_count).
 std::optional<PanelCount> recorded_panel_count(const std::string& configuration_json);
 
 struct RunSource {

@@ -5,12 +5,8 @@
 #include <QPointer>
 #include <sstream>
 
-#include "session/rig.hpp"
-#include "session/script.hpp"
-#include "session/session.hpp"
 #include "common/error.hpp"
-#include "daq/device_factory.hpp"
-#include "db/store.hpp"
+#include "session/run_session.hpp"
 #include "ui/figures/number_format.hpp"
 
 namespace tl::ui {
@@ -95,19 +91,12 @@ bool SessionRunner::wait_for_answer(std::stop_token stop) {
 
 void SessionRunner::run_session(const Request& request, std::stop_token stop, bool& complete,
                                 qlonglong& id, QString& kind, QString& summary, QString& report) {
-  session::SessionScript script = session::load_session_script(request.script);
-  session::SessionHeader& h = script.header;
-  if (!request.device.empty()) h.device = request.device;
-  h.interactive = request.interactive;
-
-  daq::DeviceOptions options;
-  options.mock = session::consistent_mock_config(h.mock, h.rig);
-  options.mock.realtime = request.realtime_mock;
-  auto device = daq::make_device(h.device, options);
-  auto* mock = dynamic_cast<daq::MockTunnel*>(device.get());
-  db::OpenOptions create;
-  create.mode = db::OpenMode::CreateOrOpen;
-  db::Store store(request.database, create);
+  session::SessionRequest r;
+  r.script = request.script;
+  r.database = request.database;
+  r.device = request.device;
+  r.interactive = request.interactive;
+  r.realtime_mock = request.realtime_mock;
 
   session::Observer obs;
   obs.message = [this](const std::string& s) { emit message(q(s)); };
@@ -127,23 +116,12 @@ void SessionRunner::run_session(const Request& request, std::stop_token stop, bo
     return number_;
   };
 
-  session::Session s({store, *device, mock}, h, obs, stop);
-  session::Outcome out;
-  if (auto* c = std::get_if<session::CalibrationScript>(&script.body)) {
-    kind = "calibration";
-    calibration::CalibrationFile file;
-    out = s.calibrate(*c, &file);
-    if (out.complete) report = q(report_text(file));
-  } else if (auto* t = std::get_if<session::TareScript>(&script.body)) {
-    kind = "tare";
-    out = s.tare(*t);
-  } else {
-    kind = "run";
-    out = s.measure(std::get<session::RunScript>(script.body));
-  }
-  complete = out.complete;
-  id = out.id;
-  summary = q(out.summary);
+  const session::SessionResult result = session::run_session(r, obs, stop);
+  kind = q(session::to_string(result.kind));
+  if (result.calibration) report = q(report_text(*result.calibration));
+  complete = result.outcome.complete;
+  id = result.outcome.id;
+  summary = q(result.outcome.summary);
 }
 
 bool SessionRunner::start(const Request& request) {

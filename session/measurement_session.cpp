@@ -1,0 +1,418 @@
+// A measurement run: the vehicle, the calibration and the fits resolved before anything is
+// stored; for each configuration a prediction (computed once and kept in the store) and a zero
+// reading; each point acquired, reduced and stored in its own transaction; then the curves.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "calibration/reduction.hpp"
+#include "common/error.hpp"
+#include "common/read_file.hpp"
+#include "common/version.hpp"
+#include "model/io/vehicle_file.hpp"
+#include "session/format.hpp"
+#include "session/mock_loads.hpp"
+#include "session/point_reduction.hpp"
+#include "session/records.hpp"
+#include "session/run_configuration.hpp"
+#include "session/session_context.hpp"
+
+namespace tl::session {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Points placed by the model's height get their gap/D now that the body is known; a height that
+// puts it into the wall is refused before anything is stored.
+RunScript with_gaps(const RunScript& planned, const Predictor& predictor, const std::string& file) {
+  RunScript script = planned;
+  for (auto& p : script.points) {
+    if (!p.height_m) continue;
+    p.gap_over_d = predictor.gap_over_d(*p.height_m, p.pitch_deg * kDeg);
+    if (!(p.gap_over_d > 0))
+      throw InputError(
+          file, p.line, "run.point",
+          "height " + format_fixed(*p.height_m, 4) + " m at pitch " + format_fixed(p.pitch_deg, 1) +
+              " deg puts the body into the wall (its "
+              "axis must be at least " +
+              format_fixed(predictor.wall_height(0.0, p.pitch_deg * kDeg), 4) + " m above it)");
+  }
+  return script;
+}
+
+// The calibration and fits a run reduces with, found but not yet stored: a script refused for
+// one of them leaves the database unchanged.
+struct RunReferences {
+  ResolvedCalibration calibration;
+  std::optional<calibration::DeflectionFit> deflection;
+  std::vector<db::Id> fit_ids;
+  // The RPM-to-speed line the RPM points are reduced with, as a fit of the run (reused when the
+  // store holds the same line): their speeds and uncertainties are traceable and reprocessable.
+  std::optional<db::CorrectionFitRecord> speed_fit;
+  std::optional<TunnelSpeedFit> tunnel;
+};
+
+std::optional<calibration::DeflectionFit> resolve_deflection(SessionContext& ctx,
+                                                             const StoredRef& ref,
+                                                             std::vector<db::Id>& fit_ids) {
+  if (ref.kind == StoredRef::Kind::None) return std::nullopt;
+  const std::optional<db::CorrectionFitRecord> fit =
+      ref.kind == StoredRef::Kind::Id ? ctx.bench.store.fit(ref.id)
+                                      : ctx.bench.store.latest_fit(db::FitKind::WindowDeflection);
+  if (!fit)
+    throw InputError(ctx.header.file, ref.line, "run.deflection_fit",
+                     ref.kind == StoredRef::Kind::Id
+                         ? "no fit with id " + std::to_string(ref.id)
+                         : "the database holds no window-deflection fit: run a tare session "
+                           "first, or say deflection_fit = \"none\"");
+  if (fit->kind != db::FitKind::WindowDeflection)
+    throw InputError(ctx.header.file, ref.line, "run.deflection_fit",
+                     "fit " + std::to_string(fit->id) + " is not a window-deflection fit");
+  fit_ids.push_back(fit->id);
+  return deflection_from_record(*fit);
+}
+
+RunReferences resolve_references(SessionContext& ctx, const RunScript& script) {
+  RunReferences refs;
+  refs.calibration = ctx.resolve_calibration(script.calibration);
+  refs.deflection = resolve_deflection(ctx, script.deflection_fit, refs.fit_ids);
+  const RigConfig& rig = ctx.header.rig;
+  const bool uses_rpm = std::any_of(script.points.begin(), script.points.end(),
+                                    [](const PointPlan& p) { return p.rpm.has_value(); });
+  if (uses_rpm && rig.tunnel) {
+    refs.tunnel = TunnelSpeedFit{*rig.tunnel, rig.rpm_sigma};
+    refs.speed_fit = tunnel_speed_record(*refs.tunnel);
+    if (auto last = ctx.bench.store.latest_fit(db::FitKind::TunnelSpeed);
+        last && last->data_json == refs.speed_fit->data_json)
+      refs.speed_fit = last;
+  }
+  return refs;
+}
+
+// What the run records of itself, and reduces its points with.
+RunConfiguration run_configuration(const SessionContext& ctx, const RunScript& script,
+                                   const Predictor& predictor) {
+  const RigConfig& rig = ctx.header.rig;
+  RunConfiguration c;
+  c.script = ctx.header.file;
+  c.vehicle = script.vehicle.string();
+  c.panels = model::PanelCount{predictor.vehicle().nt, predictor.vehicle().nx};
+  c.samples = ctx.header.samples;
+  c.rate_hz = ctx.header.rate_hz;
+  c.speed_unit = rig.speed_unit.name;
+  c.water_density = rig.water_density;
+  c.shaft_radius_m = rig.shaft_radius;
+  c.dynamometer_depth_m = rig.dynamometer_depth;
+  c.simulated = ctx.bench.mock != nullptr;
+  ReductionSettings r;
+  r.dynamometer_depth_m = rig.dynamometer_depth;
+  r.dynamometer_rotation = rig.dynamometer_rotation;
+  r.shaft_radius_m = rig.shaft_radius;
+  r.manometer_fluid_density_kgm3 = rig.manometer.fluid_density;
+  r.manometer_sigma_m = rig.manometer_sigma * rig.manometer.height_unit;
+  r.speed_sigma_relative = rig.speed_sigma;
+  r.pivot_m = Eigen::Vector3d::Zero();
+  r.water_density_kgm3 = rig.water_density;
+  c.reduction = r;
+  return c;
+}
+
+// The vehicle, exactly as its file says, kept in the store with its hash.
+db::Id store_vehicle(db::Store& store, const model::Vehicle& vehicle, const RunScript& script,
+                     const Predictor& predictor) {
+  db::VehicleRecord rec;
+  rec.name = vehicle.name;
+  rec.source_file = script.vehicle.string();
+  rec.geometry_text = read_file(script.vehicle);
+  rec.frontal_area_m2 = predictor.reference().frontal_area;
+  rec.length_m = predictor.reference().length;
+  return store.add_vehicle(rec);
+}
+
+// The predicted curve of every pitch angle of a run, between its smallest and largest measured
+// gap/D (the measured configurations are predicted already): computed after the points, reused
+// when already stored, stopped between two predictions on request. A failed prediction is
+// reported and the curve left short; it never costs the run its points.
+void add_prediction_curves(const RunScript& script, const Predictor& predictor,
+                           const std::string& sha, db::Store& store, const Observer& observer,
+                           const std::stop_token& stop) {
+  std::map<double, std::pair<double, double>> range;  // pitch (deg) -> smallest, largest gap/D
+  for (const auto& p : script.points) {
+    auto [it, fresh] = range.try_emplace(p.pitch_deg, p.gap_over_d, p.gap_over_d);
+    if (!fresh)
+      it->second = {std::min(it->second.first, p.gap_over_d),
+                    std::max(it->second.second, p.gap_over_d)};
+  }
+  const int nt = predictor.vehicle().nt, nx = predictor.vehicle().nx;
+  for (const auto& [pitch_deg, gaps] : range) {
+    const auto curve = prediction_curve_gaps(gaps.first, gaps.second, script.prediction_curve);
+    if (curve.empty()) continue;
+    int computed = 0;
+    for (double g : curve) {
+      if (stop.stop_requested()) return;
+      const db::PredictionKey key{sha, nt, nx, g, pitch_deg * kDeg, tl::kVersion};
+      if (store.find_prediction(key)) continue;
+      try {
+        store.add_prediction(prediction_record(predictor.predict(g, pitch_deg * kDeg), sha));
+        ++computed;
+      } catch (const std::exception& e) {
+        observer.say("prediction curve at pitch " + format_fixed(pitch_deg, 1) +
+                     " deg stops at gap/D " + format_fixed(g, 3) + ": " + e.what());
+        break;
+      }
+    }
+    if (computed > 0)
+      observer.say("prediction curve at pitch " + format_fixed(pitch_deg, 1) +
+                   " deg: " + std::to_string(computed) + " more configurations between gap/D " +
+                   format_fixed(gaps.first, 3) + " and " + format_fixed(gaps.second, 3));
+  }
+}
+
+// Once the run is over the model is no longer in this run's positions: the mock must not go on
+// adding its loads (the GUI goes on taking live points with the same device).
+struct UninstallMockLoads {
+  daq::MockTunnel* mock;
+  ~UninstallMockLoads() {
+    if (mock) mock->set_load_function({});
+  }
+};
+
+// The steps of a run once its references are stored; each returns why the run stops, if it does.
+class MeasurementRun {
+ public:
+  MeasurementRun(SessionContext& ctx, const RunScript& script, const Predictor& predictor,
+                 std::string sha, ReductionBasis basis, std::vector<db::Id> fit_ids,
+                 db::Id calibration_id, std::shared_ptr<MockLoads> mock_loads, db::Id run_id)
+      : ctx_(ctx),
+        script_(script),
+        predictor_(predictor),
+        sha_(std::move(sha)),
+        basis_(std::move(basis)),
+        fit_ids_(std::move(fit_ids)),
+        calibration_id_(calibration_id),
+        mock_loads_(std::move(mock_loads)),
+        run_id_(run_id) {}
+
+  // Every point in order; then, the run complete, the predicted curves.
+  Outcome run() {
+    try {
+      for (std::size_t i = 0; i < script_.points.size(); ++i) {
+        const PointPlan& plan = script_.points[i];
+        if (ctx_.stop.stop_requested())
+          return finish(false, "stopped before point " + std::to_string(i + 1));
+        if (!at_configuration(plan))
+          if (auto why = move_to_configuration(plan)) return finish(false, *why);
+        if (auto why = take_point(i, plan)) return finish(false, *why);
+      }
+      ctx_.tunnel->set_flow(0.0, false);
+      // Before the run is marked complete, so that a window following it sees the whole curve
+      // when the status changes.
+      add_prediction_curves(script_, predictor_, sha_, ctx_.bench.store, ctx_.observer, ctx_.stop);
+    } catch (const std::exception& e) {
+      finish(false, e.what());
+      throw;
+    }
+    return finish(true, "");
+  }
+
+ private:
+  bool at_configuration(const PointPlan& plan) const {
+    return configuration_ && configuration_->first == plan.gap_over_d &&
+           configuration_->second == plan.pitch_deg * kDeg;
+  }
+
+  // The prediction of a configuration: from the store when it holds it, else solved and stored.
+  PredictedLoads prediction_at(double gap_over_d, double pitch, double pitch_deg) {
+    const db::PredictionKey key{sha_,       predictor_.vehicle().nt, predictor_.vehicle().nx,
+                                gap_over_d, pitch,                   tl::kVersion};
+    if (auto stored = ctx_.bench.store.find_prediction(key)) {
+      PredictedLoads p;
+      p.gap_over_d = gap_over_d;
+      p.pitch = pitch;
+      p.coefficients = {stored->cs, stored->cx, stored->cy, stored->cz, stored->cm};
+      p.per_q = predictor_.per_q_from(p.coefficients);
+      p.wall_height = predictor_.wall_height(gap_over_d, pitch);
+      return p;
+    }
+    ctx_.observer.say("predicting gap/D " + format_fixed(gap_over_d, 3) + ", pitch " +
+                      format_fixed(pitch_deg, 1) + " deg (" +
+                      std::to_string(predictor_.vehicle().nt * predictor_.vehicle().nx) +
+                      " panels)");
+    PredictedLoads p = predictor_.predict(gap_over_d, pitch);
+    ctx_.bench.store.add_prediction(prediction_record(p, sha_));
+    return p;
+  }
+
+  // A new position of the model: its prediction, then a zero reading with the tunnel still.
+  std::optional<std::string> move_to_configuration(const PointPlan& plan) {
+    const double pitch = plan.pitch_deg * kDeg;
+    configuration_ = {plan.gap_over_d, pitch};
+    prediction_ = prediction_at(plan.gap_over_d, pitch, plan.pitch_deg);
+    mock_loads_->add(prediction_.wall_height, pitch, prediction_.per_q);
+
+    if (!ctx_.tunnel->set_flow(0.0, false) ||
+        !ctx_.tunnel->set_model(prediction_.wall_height, pitch, true))
+      return "stopped by the operator";
+    const auto h0 = ctx_.tunnel->manometer(script_.manometer_h0);
+    if (!h0) return "no manometer reading at rest";
+    h0_m_ = *h0 * ctx_.header.rig.manometer.height_unit;
+    zero_ = ctx_.acquire("zero reading");
+    if (!zero_) return "stopped during a zero reading";
+    db::PointRecord rec = point_record(zero_->point, db::PointKind::Zero);
+    rec.height_m = prediction_.wall_height;
+    rec.pitch_rad = pitch;
+    rec.gap_over_d = plan.gap_over_d;
+    rec.manometer_h_m = h0_m_;
+    rec.manometer_h0_m = h0_m_;
+    zero_id_ = store_point(std::move(rec), std::nullopt);
+    return std::nullopt;
+  }
+
+  // One point at speed: acquired, reduced with the run's own settings, stored, reported.
+  std::optional<std::string> take_point(std::size_t i, const PointPlan& plan) {
+    const RigConfig& rig = ctx_.header.rig;
+    const double speed = plan.rpm ? rig.tunnel->speed(*plan.rpm) : *plan.speed;
+    if (!ctx_.tunnel->set_flow(speed, true)) return "stopped by the operator";
+    const auto h = ctx_.tunnel->manometer(plan.manometer_h);
+    if (!h) return "no manometer reading";
+    const auto a = ctx_.acquire("point " + std::to_string(i + 1));
+    if (!a) return "stopped; the point in progress was discarded";
+
+    PointMeasurement m;
+    m.now = {a->mean, a->sem};
+    m.zero = {zero_->mean, zero_->sem};
+    m.h_m = *h * rig.manometer.height_unit;
+    m.h0_m = h0_m_;
+    m.speed_mps = speed;
+    m.rpm = plan.rpm.value_or(0.0);
+    m.height_m = prediction_.wall_height;
+    m.gap_over_d = plan.gap_over_d;
+    m.pitch_rad = plan.pitch_deg * kDeg;
+    const calibration::PointInput in = point_input(basis_, m, rig.water_density);
+    const calibration::ReducedPoint reduced = calibration::reduce_point(in);
+
+    db::PointRecord rec = point_record(a->point, db::PointKind::Measurement);
+    rec.speed_mps = speed;
+    rec.rpm = m.rpm;
+    rec.manometer_h_m = m.h_m;
+    rec.manometer_h0_m = m.h0_m;
+    rec.height_m = m.height_m;
+    rec.pitch_rad = m.pitch_rad;
+    rec.gap_over_d = m.gap_over_d;
+    db::ReductionRecord red = reduction_record(reduced, speed, in.rho);
+    red.calibration_id = calibration_id_;
+    red.fit_ids = fit_ids_;
+    red.zero_point_id = zero_id_;
+    store_point(std::move(rec), red);
+    ++points_;
+    report(i, plan, speed, reduced);
+    return std::nullopt;
+  }
+
+  void report(std::size_t i, const PointPlan& plan, double speed,
+              const calibration::ReducedPoint& reduced) const {
+    if (!ctx_.observer.point_done) return;
+    PointReport r;
+    r.index = static_cast<int>(i + 1);
+    r.total = static_cast<int>(script_.points.size());
+    r.sequence = sequence_;
+    r.kind = "measurement";
+    r.gap_over_d = plan.gap_over_d;
+    r.pitch_deg = plan.pitch_deg;
+    r.speed_mps = speed;
+    r.cs = reduced.cs.value;
+    r.u_cs = reduced.cs.sigma;
+    r.cm = reduced.cm.value;
+    r.u_cm = reduced.cm.sigma;
+    r.cs_pred = prediction_.coefficients.cs;
+    r.cm_pred = prediction_.coefficients.cm;
+    ctx_.observer.point_done(r);
+  }
+
+  db::Id store_point(db::PointRecord rec, std::optional<db::ReductionRecord> red) {
+    rec.run_id = run_id_;
+    rec.sequence = ++sequence_;
+    return ctx_.bench.store.add_point(std::move(rec), std::move(red));
+  }
+
+  Outcome finish(bool complete, const std::string& why) {
+    ctx_.bench.store.finish_run(run_id_,
+                                complete ? db::RunStatus::Complete : db::RunStatus::Aborted, why);
+    Outcome out;
+    out.id = run_id_;
+    out.points = points_;
+    out.complete = complete;
+    out.summary = "run " + std::to_string(run_id_) + (complete ? " complete: " : " stopped: ") +
+                  std::to_string(points_) + " of " + std::to_string(script_.points.size()) +
+                  " points stored" + (why.empty() ? "" : " (" + why + ")");
+    return out;
+  }
+
+  SessionContext& ctx_;
+  const RunScript& script_;
+  const Predictor& predictor_;
+  const std::string sha_;
+  const ReductionBasis basis_;
+  const std::vector<db::Id> fit_ids_;
+  const db::Id calibration_id_;
+  std::shared_ptr<MockLoads> mock_loads_;
+  const db::Id run_id_;
+
+  std::optional<std::pair<double, double>> configuration_;  // gap/D, pitch (rad)
+  PredictedLoads prediction_;
+  std::optional<Acquired> zero_;
+  db::Id zero_id_ = 0;  // the stored zero reading every reduction until the next one subtracts
+  double h0_m_ = 0.0;
+  int sequence_ = 0;
+  int points_ = 0;
+};
+
+}  // namespace
+
+Outcome run_measurement(SessionContext& ctx, const RunScript& planned) {
+  const model::Vehicle vehicle = model::load_vehicle(planned.vehicle.string());
+  const Predictor predictor(vehicle, planned.panels_nt, planned.panels_nx);
+  const RunScript script = with_gaps(planned, predictor, ctx.header.file);
+  RunReferences refs = resolve_references(ctx, script);
+
+  // Stored only now: a script refused for its calibration or fit leaves the database unchanged.
+  db::Store& store = ctx.bench.store;
+  const db::Id vehicle_id = store_vehicle(store, vehicle, script, predictor);
+  const std::string sha = store.vehicle(vehicle_id)->geometry_sha256;
+  if (refs.calibration.to_store) refs.calibration.id = store.add_calibration(*refs.calibration.to_store);
+  if (refs.speed_fit)
+    refs.fit_ids.push_back(refs.speed_fit->id ? refs.speed_fit->id : store.add_fit(*refs.speed_fit));
+
+  auto mock_loads = std::make_shared<MockLoads>(predictor, ctx.header);
+  if (ctx.bench.mock) ctx.bench.mock->set_load_function(mock_loads->function());
+  const UninstallMockLoads uninstall{ctx.bench.mock};
+
+  const RunConfiguration config = run_configuration(ctx, script, predictor);
+  db::RunRecord run;
+  run.vehicle_id = vehicle_id;
+  run.calibration_id = refs.calibration.id;
+  run.fit_ids = refs.fit_ids;
+  run.operator_name = ctx.header.operator_name;
+  run.notes = ctx.header.notes;
+  run.configuration_json = to_json_text(config);
+  run.device = ctx.header.device;
+  const db::Id run_id = store.begin_run(run);
+  ctx.observer.say("run " + std::to_string(run_id) + ": " + vehicle.name + ", " +
+                   std::to_string(script.points.size()) + " points, calibration " +
+                   std::to_string(refs.calibration.id) +
+                   (refs.deflection ? ", window-deflection fit " + std::to_string(refs.fit_ids[0])
+                                    : ", no window-deflection correction"));
+
+  ReductionBasis basis;
+  basis.settings = *config.reduction;
+  basis.balance = refs.calibration.file.balance();
+  basis.deflection = refs.deflection;
+  basis.tunnel = refs.tunnel;
+  basis.area_m2 = predictor.reference().frontal_area;
+  basis.length_m = predictor.reference().length;
+  MeasurementRun measurement(ctx, script, predictor, sha, std::move(basis), refs.fit_ids,
+                             refs.calibration.id, mock_loads, run_id);
+  return measurement.run();
+}
+
+}  // namespace tl::session

@@ -1,0 +1,42 @@
+// Assembling calibration::PointInput from a run's settings and one measured point.
+#include "session/point_reduction.hpp"
+
+#include "calibration/dynamometer.hpp"
+
+namespace tl::session {
+
+double speed_sigma(const ReductionBasis& basis, double speed_mps, double rpm) {
+  if (rpm > 0 && basis.tunnel) return basis.tunnel->line.speed_sigma(rpm, basis.tunnel->rpm_sigma);
+  if (basis.settings.speed_sigma_relative) return *basis.settings.speed_sigma_relative * speed_mps;
+  return basis.settings.speed_sigma_mps;
+}
+
+calibration::PointInput point_input(const ReductionBasis& basis, const PointMeasurement& m,
+                                    double rho) {
+  const ReductionSettings& s = basis.settings;
+  calibration::PointInput in;
+  in.volts = m.now.mean;
+  in.volts_sem = m.now.sem;
+  in.zero_volts = m.zero.mean;
+  in.zero_sem = m.zero.sem;
+  in.balance = basis.balance;
+  in.manometer.fluid_density = s.manometer_fluid_density_kgm3;
+  in.manometer.height_unit = 1.0;  // h and h0 in metres, as the notebook keeps them
+  in.h = m.h_m;
+  in.h0 = m.h0_m;
+  in.sigma_h = in.sigma_h0 = s.manometer_sigma_m;
+  in.shaft_radius = s.shaft_radius_m;
+  in.speed = {m.speed_mps, speed_sigma(basis, m.speed_mps, m.rpm)};
+  in.deflection = basis.deflection;
+  in.frame = calibration::DynamometerFrame::behind_wall(m.height_m, s.dynamometer_depth_m,
+                                                        s.dynamometer_rotation);
+  in.pivot = s.pivot_m;
+  in.rho = rho;
+  in.area = basis.area_m2;
+  in.length = basis.length_m;
+  in.gap_over_d = m.gap_over_d;
+  in.pitch = m.pitch_rad;
+  return in;
+}
+
+}  // namespace tl::session

@@ -1,0 +1,81 @@
+// run_session, the one way the command line and the window start a session: overrides, the
+// device it announces, and no new database left behind by a session refused before it stored.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "common/error.hpp"
+#include "session/run_session.hpp"
+#include "tests/session/session_fixtures.hpp"
+
+namespace tl::session {
+namespace {
+
+using RunSession = testing::SessionFixture;
+
+TEST_F(RunSession, ARefusedSessionLeavesNoNewDatabase) {
+  // The calibration the run asks for is not in the (new) database: refused before any point.
+  std::ofstream(dir / "run.toml") << "[session]\nkind = \"run\"\n" + testing::rig_toml() +
+                                         "[run]\nvehicle = \"vehicle.toml\"\ncalibration = 4\n"
+                                         "[[run.point]]\ngap_over_d = 0.3\nspeed = 10\n";
+  SessionRequest request;
+  request.script = dir / "run.toml";
+  request.database = dir / "new.db";
+  EXPECT_THROW(run_session(request, {}, {}), InputError);
+  EXPECT_FALSE(std::filesystem::exists(request.database));
+  EXPECT_FALSE(std::filesystem::exists(dir / "new.db-wal"));
+}
+
+TEST_F(RunSession, AnExistingDatabaseIsNeverRemoved) {
+  std::ofstream(dir / "run.toml") << "[session]\nkind = \"run\"\n" + testing::rig_toml() +
+                                         "[run]\nvehicle = \"vehicle.toml\"\ncalibration = 4\n"
+                                         "[[run.point]]\ngap_over_d = 0.3\nspeed = 10\n";
+  { open_store(); }  // an empty notebook made by `db init`, say
+  SessionRequest request;
+  request.script = dir / "run.toml";
+  request.database = dir / "t.db";
+  EXPECT_THROW(run_session(request, {}, {}), InputError);
+  EXPECT_TRUE(std::filesystem::exists(request.database));
+}
+
+TEST_F(RunSession, CalibratesWithTheRequestsSeedAndSaysWhatItRunsOn) {
+  std::ofstream(dir / "cal.toml") << "[session]\nkind = \"calibration\"\n" + testing::rig_toml() +
+                                         "[calibration]\nschedule = \"" + TL_SOURCE_DIR +
+                                         "/examples/calibration/table-5.2.toml\"\n";
+  SessionRequest request;
+  request.script = dir / "cal.toml";
+  request.database = dir / "t.db";
+  request.seed = 42;
+  std::string device;
+  int points = 0;
+  Observer obs;
+  obs.point_done = [&](const PointReport&) { ++points; };
+  const SessionResult r =
+      run_session(request, obs, {}, [&](const SessionStart& s) { device = s.device; });
+  EXPECT_EQ(device, "mock tunnel (simulated data, seed 42)");
+  EXPECT_EQ(r.kind, SessionKind::Calibration);
+  EXPECT_EQ(to_string(r.kind), "calibration");
+  ASSERT_TRUE(r.outcome.complete) << r.outcome.summary;
+  ASSERT_TRUE(r.calibration);
+  EXPECT_EQ(r.calibration->report.cases, 27);  // Table 5.2
+  EXPECT_EQ(points, 27);
+  EXPECT_EQ(open_store().calibrations().size(), 1u);
+}
+
+TEST_F(RunSession, AStopRequestedBeforeTheStartStoresNothingOfTheCalibration) {
+  std::ofstream(dir / "cal.toml") << "[session]\nkind = \"calibration\"\n" + testing::rig_toml() +
+                                         "[calibration]\nschedule = \"" + TL_SOURCE_DIR +
+                                         "/examples/calibration/table-5.2.toml\"\n";
+  SessionRequest request;
+  request.script = dir / "cal.toml";
+  request.database = dir / "t.db";
+  std::stop_source stop;
+  stop.request_stop();
+  const SessionResult r = run_session(request, {}, stop.get_token());
+  EXPECT_FALSE(r.outcome.complete);
+  EXPECT_FALSE(r.calibration);
+  EXPECT_EQ(open_store().calibrations().size(), 0u);
+}
+
+}  // namespace
+}  // namespace tl::session
