@@ -255,15 +255,15 @@ class MeasurementRun {
       return "stopped by the operator";
     const auto h0 = ctx_.tunnel->manometer(script_.manometer_h0);
     if (!h0) return "no manometer reading at rest";
-    h0_m_ = *h0 * ctx_.header.rig.manometer.height_unit;
+    h0_ = *h0;
     zero_ = ctx_.acquire("zero reading");
     if (!zero_) return "stopped during a zero reading";
     db::PointRecord rec = point_record(zero_->point, db::PointKind::Zero);
     rec.height_m = prediction_.wall_height;
     rec.pitch_rad = pitch;
     rec.gap_over_d = plan.gap_over_d;
-    rec.manometer_h_m = h0_m_;
-    rec.manometer_h0_m = h0_m_;
+    rec.manometer_h_m = h0_ * ctx_.header.rig.manometer.height_unit;
+    rec.manometer_h0_m = rec.manometer_h_m;
     zero_id_ = store_point(std::move(rec), std::nullopt);
     return std::nullopt;
   }
@@ -281,8 +281,8 @@ class MeasurementRun {
     PointMeasurement m;
     m.now = {a->mean, a->sem};
     m.zero = {zero_->mean, zero_->sem};
-    m.h_m = *h * rig.manometer.height_unit;
-    m.h0_m = h0_m_;
+    m.h = *h;
+    m.h0 = h0_;
     m.speed_mps = speed;
     m.rpm = plan.rpm.value_or(0.0);
     m.height_m = prediction_.wall_height;
@@ -294,8 +294,8 @@ class MeasurementRun {
     db::PointRecord rec = point_record(a->point, db::PointKind::Measurement);
     rec.speed_mps = speed;
     rec.rpm = m.rpm;
-    rec.manometer_h_m = m.h_m;
-    rec.manometer_h0_m = m.h0_m;
+    rec.manometer_h_m = m.h * rig.manometer.height_unit;
+    rec.manometer_h0_m = m.h0 * rig.manometer.height_unit;
     rec.height_m = m.height_m;
     rec.pitch_rad = m.pitch_rad;
     rec.gap_over_d = m.gap_over_d;
@@ -362,7 +362,7 @@ class MeasurementRun {
   PredictedLoads prediction_;
   std::optional<Acquired> zero_;
   db::Id zero_id_ = 0;  // the stored zero reading every reduction until the next one subtracts
-  double h0_m_ = 0.0;
+  double h0_ = 0.0;  // the manometer at rest, in its own unit
   int sequence_ = 0;
   int points_ = 0;
 };
@@ -408,6 +408,8 @@ Outcome run_measurement(SessionContext& ctx, const RunScript& planned) {
   basis.balance = refs.calibration.file.balance();
   basis.deflection = refs.deflection;
   basis.tunnel = refs.tunnel;
+  basis.manometer_unit_m = ctx.header.rig.manometer.height_unit;
+  basis.manometer_sigma = ctx.header.rig.manometer_sigma;
   basis.area_m2 = predictor.reference().frontal_area;
   basis.length_m = predictor.reference().length;
   MeasurementRun measurement(ctx, script, predictor, sha, std::move(basis), refs.fit_ids,

@@ -21,10 +21,10 @@ calibration::PointInput point_input(const ReductionBasis& basis, const PointMeas
   in.zero_sem = m.zero.sem;
   in.balance = basis.balance;
   in.manometer.fluid_density = s.manometer_fluid_density_kgm3;
-  in.manometer.height_unit = 1.0;  // h and h0 in metres, as the notebook keeps them
-  in.h = m.h_m;
-  in.h0 = m.h0_m;
-  in.sigma_h = in.sigma_h0 = s.manometer_sigma_m;
+  in.manometer.height_unit = basis.manometer_unit_m;
+  in.h = m.h;
+  in.h0 = m.h0;
+  in.sigma_h = in.sigma_h0 = basis.manometer_sigma;
   in.shaft_radius = s.shaft_radius_m;
   in.speed = {m.speed_mps, speed_sigma(basis, m.speed_mps, m.rpm)};
   in.deflection = basis.deflection;

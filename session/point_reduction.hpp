@@ -22,6 +22,10 @@ struct ReductionBasis {
   calibration::Balance balance;
   std::optional<calibration::DeflectionFit> deflection;
   std::optional<TunnelSpeedFit> tunnel;  // the RPM-to-speed line, for points given by RPM
+  // The unit of the manometer heights and of their σ: the recorder reduces in the manometer's
+  // own unit, as read; the notebook keeps metres, so reprocessing uses 1.
+  double manometer_unit_m = 1.0;
+  double manometer_sigma = 0.0;  // one reading's standard uncertainty, in that unit
   double area_m2 = 0.0;                  // the vehicle's frontal area S
   double length_m = 0.0;                 // its length L
 };
@@ -29,7 +33,7 @@ struct ReductionBasis {
 // One point as measured: its reading, the zero reading before it, and where the model was.
 struct PointMeasurement {
   CellReading now, zero;
-  double h_m = 0.0, h0_m = 0.0;  // manometer heights at speed and at rest, m
+  double h = 0.0, h0 = 0.0;  // manometer heights at speed and at rest, in basis.manometer_unit_m
   double speed_mps = 0.0;
   double rpm = 0.0;  // > 0 when the speed came from the tunnel's RPM line
   double height_m = 0.0, gap_over_d = 0.0, pitch_rad = 0.0;

@@ -100,6 +100,7 @@ Reprocessing reprocess_run(db::Store& store, db::Id run_id, db::Id calibration_i
   basis.deflection = deflection_of(plan.fits);
   for (const auto& f : plan.fits)
     if (f.kind == db::FitKind::TunnelSpeed) basis.tunnel = tunnel_speed_from_record(f);
+  basis.manometer_sigma = basis.settings.manometer_sigma_m;  // heights in metres
   basis.area_m2 = plan.vehicle.frontal_area_m2;
   basis.length_m = plan.vehicle.length_m;
   std::vector<db::Id> used_fits;
@@ -114,8 +115,8 @@ Reprocessing reprocess_run(db::Store& store, db::Id run_id, db::Id calibration_i
     PointMeasurement m;
     m.now = cells_of(p);
     m.zero = cells_of(*rp.zero);
-    m.h_m = p.manometer_h_m;
-    m.h0_m = p.manometer_h0_m;
+    m.h = p.manometer_h_m;
+    m.h0 = p.manometer_h0_m;
     m.speed_mps = p.speed_mps;
     m.rpm = p.rpm;
     m.height_m = p.height_m;
