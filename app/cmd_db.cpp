@@ -8,6 +8,7 @@
 
 #include "app/command.hpp"
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "db/database.hpp"
 #include "db/reader.hpp"
 
@@ -22,8 +23,8 @@ std::string format(const char* fmt, auto... args) {
 }
 
 // A number for a table: "-" for an unknown (NaN) value.
-std::string number(double value, const char* fmt = "%.4g") {
-  return std::isnan(value) ? std::string("-") : format(fmt, value);
+std::string number(double value, int decimals) {
+  return std::isnan(value) ? std::string("-") : tl::format_fixed(value, decimals);
 }
 
 std::string shorten(const std::string& text, std::size_t width) {
@@ -125,11 +126,11 @@ void points(const std::string& file, long long run_id) {
     const double nan = std::nan("");
     std::cout << format(
         "%5d  %-16s  %8s  %7s  %10s  %7s  %9s  %9s  %9s  %9s  %5s  %s\n", p.sequence,
-        std::string(db::to_string(p.kind)).c_str(), number(p.speed_mps, "%.4f").c_str(),
-        number(p.rpm, "%.0f").c_str(), number(p.height_m, "%.4f").c_str(),
-        number(p.pitch_rad * 180 / std::numbers::pi, "%.2f").c_str(),
-        number(p.gap_over_d, "%.4f").c_str(), number(r ? r->cs : nan, "%.5f").c_str(),
-        number(r ? r->u_cs : nan, "%.5f").c_str(), number(r ? r->cm : nan, "%.5f").c_str(),
+        std::string(db::to_string(p.kind)).c_str(), number(p.speed_mps, 4).c_str(),
+        number(p.rpm, 0).c_str(), number(p.height_m, 4).c_str(),
+        number(p.pitch_rad * 180 / std::numbers::pi, 2).c_str(),
+        number(p.gap_over_d, 4).c_str(), number(r ? r->cs : nan, 5).c_str(),
+        number(r ? r->u_cs : nan, 5).c_str(), number(r ? r->cm : nan, 5).c_str(),
         (r && r->calibration_id ? std::to_string(*r->calibration_id) : std::string("-")).c_str(),
         p.acquired_utc.c_str());
   }

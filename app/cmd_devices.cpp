@@ -4,17 +4,15 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.hpp"
+#include "common/number_format.hpp"
 #include "daq/device_factory.hpp"
 
 namespace {
 
 std::string range_text(const tl::daq::RangeInfo& r) {
-  char b[64];
-  if (r.min == -r.max)
-    std::snprintf(b, sizeof b, "±%g %s", r.max, r.unit.c_str());
-  else
-    std::snprintf(b, sizeof b, "%g..%g %s", r.min, r.max, r.unit.c_str());
-  return b;
+  using tl::format_significant;
+  if (r.min == -r.max) return "±" + format_significant(r.max) + " " + r.unit;
+  return format_significant(r.min) + ".." + format_significant(r.max) + " " + r.unit;
 }
 
 void run_devices(bool json, const std::string& dir) {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "app/command.hpp"
-#include "app/number_text.hpp"
+#include "common/number_format.hpp"
 #include "app/vehicle_options.hpp"
 #include "common/error.hpp"
 #include "model/io/mesh_export.hpp"
@@ -26,7 +26,7 @@ struct MeshOptions {
   bool json = false;
 };
 
-using tl::app::num;
+using tl::format_significant;
 
 void run_mesh(const MeshOptions& o) {
   using namespace tl::model;
@@ -66,39 +66,44 @@ void run_mesh(const MeshOptions& o) {
   }
   const std::string L = v.length_unit;
   auto len = [&](double m) {
-    return num(m / u) + " " + L + (L == "m" ? "" : " (" + num(m) + " m)");
+    return format_significant(m / u) + " " + L +
+           (L == "m" ? "" : " (" + format_significant(m) + " m)");
   };
   auto area = [&](double m2) {
-    return num(m2 / (u * u)) + " " + L + "^2" + (L == "m" ? "" : " (" + num(m2) + " m^2)");
+    return format_significant(m2 / (u * u)) + " " + L + "^2" +
+           (L == "m" ? "" : " (" + format_significant(m2) + " m^2)");
   };
   auto vol = [&](double m3) {
-    return num(m3 / (u * u * u)) + " " + L + "^3" + (L == "m" ? "" : " (" + num(m3) + " m^3)");
+    return format_significant(m3 / (u * u * u)) + " " + L + "^3" +
+           (L == "m" ? "" : " (" + format_significant(m3) + " m^3)");
   };
   std::cout << v.name << "  [" << o.vehicle.file << "]\n";
   std::cout << "  panels        " << s.panels << " (" << mesh.nt << " around x " << mesh.nx
             << " along, " << s.triangles << " of them triangles at the poles)\n";
   std::cout << "  section       "
-            << (v.section == Section::circular ? std::string("circular")
-                                               : "elliptic, a/b = " + num(v.axis_ratio))
+            << (v.section == Section::circular
+                    ? std::string("circular")
+                    : "elliptic, a/b = " + format_significant(v.axis_ratio))
             << "\n";
   std::cout << "  length        " << len(s.length) << "\n";
   std::cout << "  max diameter  " << len(s.max_diameter) << "\n";
   std::cout << "  frontal area  " << area(s.frontal_area) << "\n";
   std::cout << "  surface area  " << area(s.area) << " (panels)\n";
   std::cout << "  volume        " << vol(s.volume) << " (panels); outline " << vol(s.exact_volume)
-            << ", panels/outline = " << num(s.volume / s.exact_volume, 5) << "\n";
-  std::cout << "  pitch         " << num(s.pitch * 180 / std::numbers::pi) << " deg about ("
-            << num(v.pivot.x() / u) << ", " << num(v.pivot.y() / u) << ", " << num(v.pivot.z() / u)
+            << ", panels/outline = " << format_significant(s.volume / s.exact_volume, 5) << "\n";
+  std::cout << "  pitch         " << format_significant(s.pitch * 180 / std::numbers::pi)
+            << " deg about (" << format_significant(v.pivot.x() / u) << ", "
+            << format_significant(v.pivot.y() / u) << ", " << format_significant(v.pivot.z() / u)
             << ") " << L << "\n";
   if (s.wall_height) {
     std::cout << "  wall          " << len(*s.wall_height) << " below the axis\n";
-    std::cout << "  smallest gap  " << len(*s.min_gap) << ", gap/D = " << num(*s.gap_over_d, 4)
-              << "\n";
+    std::cout << "  smallest gap  " << len(*s.min_gap)
+              << ", gap/D = " << format_significant(*s.gap_over_d, 4) << "\n";
   } else {
     std::cout << "  wall          none (unbounded fluid)\n";
   }
-  if (v.speed()) std::cout << "  speed U       " << num(*v.speed()) << " m/s\n";
-  if (v.density) std::cout << "  density       " << num(*v.density) << " kg/m^3\n";
+  if (v.speed()) std::cout << "  speed U       " << format_significant(*v.speed()) << " m/s\n";
+  if (v.density) std::cout << "  density       " << format_significant(*v.density) << " kg/m^3\n";
   if (!o.vtk.empty()) std::cout << "  wrote         " << o.vtk << " (VTK, in " << L << ")\n";
   if (!o.tecplot.empty())
     std::cout << "  wrote         " << o.tecplot << " (Tecplot, in " << L << ")\n";

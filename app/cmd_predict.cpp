@@ -9,7 +9,7 @@
 #include <string>
 
 #include "app/command.hpp"
-#include "app/number_text.hpp"
+#include "common/number_format.hpp"
 #include "app/vehicle_options.hpp"
 #include "common/error.hpp"
 #include "model/io/mesh_export.hpp"
@@ -27,7 +27,7 @@ struct PredictCli {
   bool json = false;
 };
 
-using tl::app::num;
+using tl::format_significant;
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -96,30 +96,36 @@ void run_predict(const PredictCli& o) {
   std::cout << "  panels        " << p.panels << " (" << mesh.nt << " around x " << mesh.nx
             << " along)\n";
   if (s.wall_height) {
-    std::cout << "  wall          h = " << num(*s.wall_height)
-              << " m below the axis, gap/D = " << num(*s.gap_over_d, 4) << "\n";
+    std::cout << "  wall          h = " << format_significant(*s.wall_height)
+              << " m below the axis, gap/D = " << format_significant(*s.gap_over_d, 4) << "\n";
   } else {
     std::cout << "  wall          none (unbounded fluid)\n";
   }
-  std::cout << "  pitch         " << num(pitch_deg) << " deg (> 0 bow away from the wall)\n";
-  std::cout << "  stream        U = " << num(flow.velocity.norm())
-            << " m/s, rho = " << num(flow.density) << " kg/m^3\n";
-  std::cout << "  reference     S = " << num(options.reference.frontal_area)
-            << " m^2, L = " << num(options.reference.length) << " m\n\n";
-  std::printf("  %-4s %12s      %-4s %12s\n", "Cs", num(c.cs, 5).c_str(), "Cm",
-              num(c.cm, 5).c_str());
-  std::printf("  %-4s %12s      %-4s %12s      %-4s %12s\n", "Cx", num(c.cx, 5).c_str(), "Cy",
-              num(c.cy, 5).c_str(), "Cz", num(c.cz, 5).c_str());
+  std::cout << "  pitch         " << format_significant(pitch_deg)
+            << " deg (> 0 bow away from the wall)\n";
+  std::cout << "  stream        U = " << format_significant(flow.velocity.norm())
+            << " m/s, rho = " << format_significant(flow.density) << " kg/m^3\n";
+  std::cout << "  reference     S = " << format_significant(options.reference.frontal_area)
+            << " m^2, L = " << format_significant(options.reference.length) << " m\n\n";
+  std::printf("  %-4s %12s      %-4s %12s\n", "Cs", format_significant(c.cs, 5).c_str(), "Cm",
+              format_significant(c.cm, 5).c_str());
+  std::printf("  %-4s %12s      %-4s %12s      %-4s %12s\n", "Cx",
+              format_significant(c.cx, 5).c_str(), "Cy", format_significant(c.cy, 5).c_str(), "Cz",
+              format_significant(c.cz, 5).c_str());
   std::cout << "  (Cs > 0: sucked towards the wall; Cm < 0: bow forced towards the wall)\n\n";
-  std::printf("  force   [N]    %12s %12s %12s\n", num(p.force.x(), 5).c_str(),
-              num(p.force.y(), 5).c_str(), num(p.force.z(), 5).c_str());
-  std::printf("  moment  [N m]  %12s %12s %12s   (about the pivot)\n", num(p.moment.x(), 5).c_str(),
-              num(p.moment.y(), 5).c_str(), num(p.moment.z(), 5).c_str());
+  std::printf("  force   [N]    %12s %12s %12s\n", format_significant(p.force.x(), 5).c_str(),
+              format_significant(p.force.y(), 5).c_str(),
+              format_significant(p.force.z(), 5).c_str());
+  std::printf("  moment  [N m]  %12s %12s %12s   (about the pivot)\n",
+              format_significant(p.moment.x(), 5).c_str(),
+              format_significant(p.moment.y(), 5).c_str(),
+              format_significant(p.moment.z(), 5).c_str());
   std::cout << "\n  added mass (surge, sway, heave, roll, pitch, yaw about the pivot; kg, kg m, kg "
                "m^2)\n";
   for (int r = 0; r < 6; ++r) {
     std::cout << "   ";
-    for (int k = 0; k < 6; ++k) std::printf(" %11s", num(p.added_mass(r, k), 5).c_str());
+    for (int k = 0; k < 6; ++k)
+      std::printf(" %11s", format_significant(p.added_mass(r, k), 5).c_str());
     std::cout << '\n';
   }
   std::printf("\n  residual %.2e   rcond %.3g   time: assemble %.3f s, solve %.3f s, post %.3f s\n",

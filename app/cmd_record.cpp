@@ -5,7 +5,8 @@
 
 #include "app/command.hpp"
 #include "app/progress_bar.hpp"
-#include "session/format.hpp"
+#include "common/number_format.hpp"
+#include "session/speed_text.hpp"
 #include "session/rig.hpp"
 #include "session/script.hpp"
 #include "session/session.hpp"
@@ -24,13 +25,13 @@ struct RecordOptions {
 };
 
 void print_point(const tl::session::PointReport& r, const tl::session::SpeedUnit& unit) {
-  using tl::session::format_fixed;
-  using tl::session::format_pm;
+  using tl::format_fixed;
+  using tl::format_pm;
   std::string line = "[" + std::to_string(r.index) + "/" + std::to_string(r.total) + "] ";
   if (r.kind == "measurement") {
     line += "gap/D " + format_fixed(r.gap_over_d, 3) + "  pitch " + format_fixed(r.pitch_deg, 1) +
             " deg  U " + tl::session::format_speed(r.speed_mps, unit) + "  Cs " +
-            format_pm(r.cs, r.u_cs) + "  Cm " + format_pm(r.cm, r.u_cm);
+            format_pm(r.cs, r.u_cs, 4) + "  Cm " + format_pm(r.cm, r.u_cm, 4);
     if (r.cs_pred)
       line += "  (predicted Cs " + format_fixed(*r.cs_pred, 4) + ", Cm " +
               format_fixed(*r.cm_pred, 4) + ")";

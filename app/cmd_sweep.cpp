@@ -12,6 +12,7 @@
 #include "app/command.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "model/io/mesh_export.hpp"
 #include "model/geometry/panel_count.hpp"
 #include "model/geometry/profile.hpp"
@@ -94,12 +95,11 @@ void run_sweep(const SweepCli& o) {
 
   std::ostringstream csv;
   csv << "pitch_deg,gap_over_d,Cs,Cm,Cx,Cz,panels,seconds\n";
-  char line[256];
   for (const SweepRow& r : rows) {
-    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.4f\n",
-                  r.at.pitch_deg, r.at.gap_over_d, r.coefficients.cs, r.coefficients.cm,
-                  r.coefficients.cx, r.coefficients.cz, r.panels, r.seconds);
-    csv << line;
+    for (double v : {r.at.pitch_deg, r.at.gap_over_d, r.coefficients.cs, r.coefficients.cm,
+                     r.coefficients.cx, r.coefficients.cz})
+      csv << tl::format_significant(v, 10) << ',';
+    csv << r.panels << ',' << tl::format_fixed(r.seconds, 4) << '\n';
   }
   if (!o.csv.empty()) tl::write_file_atomically(o.csv, csv.str());
 

@@ -5,13 +5,13 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "common/read_file.hpp"
 
 namespace tl::calibration {
@@ -159,11 +159,10 @@ std::string format_cases_csv(const CasesTable& table) {
   std::ostringstream out;
   out << "# units: force=" << table.units.force << " length=" << table.units.length << "\n";
   out << "case,l1,l2,l3,l4,l5,l6,fx,fy,fz,mx,my,mz\n";
-  out << std::setprecision(17);
   for (const auto& c : table.cases) {
     out << c.name;
-    for (int j = 0; j < 6; ++j) out << ',' << c.readings(j);
-    for (int j = 0; j < 6; ++j) out << ',' << c.applied(j);
+    for (int j = 0; j < 6; ++j) out << ',' << format_significant(c.readings(j), 17);
+    for (int j = 0; j < 6; ++j) out << ',' << format_significant(c.applied(j), 17);
     out << '\n';
   }
   return out.str();

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "daq/comedi_stream.hpp"
 
 namespace tl::daq {
@@ -139,11 +140,8 @@ AcquisitionError open_error(const std::string& path) {
   return AcquisitionError(kind, path, "comedi_open", words, advice);
 }
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+// Numbers in this file's messages, as every message shows them.
+std::string fmt(double v) { return short_number(v); }
 
 }  // namespace
 

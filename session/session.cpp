@@ -8,7 +8,8 @@
 #include <sstream>
 
 #include "session/crossflow.hpp"
-#include "session/format.hpp"
+#include "common/number_format.hpp"
+#include "session/speed_text.hpp"
 #include "session/records.hpp"
 #include "calibration/dynamometer.hpp"
 #include "calibration/reduction.hpp"

@@ -3,7 +3,8 @@
 
 #include <cmath>
 
-#include "session/format.hpp"
+#include "common/number_format.hpp"
+#include "session/speed_text.hpp"
 
 namespace tl::session {
 

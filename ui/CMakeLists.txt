@@ -7,7 +7,6 @@ endif()
 # tl_figures: no Qt.
 add_library(tl_figures STATIC
   figures/coefficient_figure.cpp
-  figures/number_format.cpp
   figures/run_figures.cpp
   figures/run_source.cpp
 )

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/error.hpp"
-#include "common/short_number.hpp"
+#include "common/number_format.hpp"
 
 namespace tl::model {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "common/error.hpp"
-#include "common/short_number.hpp"
+#include "common/number_format.hpp"
 #include "model/geometry/offsets.hpp"
 #include "model/geometry/panelizer.hpp"
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
-#include "common/short_number.hpp"
+#include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "model/io/list_directed.hpp"
 #include "model/geometry/panelizer.hpp"

@@ -1,7 +1,6 @@
 // VTK legacy and Tecplot FEPOINT writers, each through a temporary file renamed into place.
 #include "model/io/mesh_export.hpp"
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -10,15 +9,13 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 
 namespace tl::model {
 namespace {
 
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+// Nine significant digits: a coordinate to well under a micrometre on a body of metres.
+std::string fmt(double v) { return format_significant(v, 9); }
 
 // Titles go inside quotes in both formats; keep them on one line and free of quotes.
 std::string clean_title(std::string t) {

@@ -11,7 +11,7 @@
 
 #include "common/closest_match.hpp"
 #include "common/error.hpp"
-#include "common/short_number.hpp"
+#include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "model/io/inp_reader.hpp"
 #include "model/geometry/panelizer.hpp"

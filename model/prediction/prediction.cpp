@@ -6,11 +6,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "model/biem/added_mass.hpp"
 #include "model/biem/pressure_forces.hpp"
 #include "model/biem/surface_velocity.hpp"
@@ -27,10 +27,11 @@ double seconds_since(Clock::time_point t0) {
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
 std::string gigabytes(double bytes) {
-  char buf[32];
   const double gb = bytes / 1e9;
-  std::snprintf(buf, sizeof buf, gb >= 10.0 ? "%.0f GB" : gb >= 1.0 ? "%.1f GB" : "%.2g GB", gb);
-  return buf;
+  return (gb >= 10.0  ? format_fixed(gb, 0)
+          : gb >= 1.0 ? format_fixed(gb, 1)
+                      : format_significant(gb, 2)) +
+         " GB";
 }
 
 void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {

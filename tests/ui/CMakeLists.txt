@@ -9,7 +9,7 @@ add_library(tl_ui_run_fixture STATIC run_fixture.cpp)
 target_link_libraries(tl_ui_run_fixture PUBLIC tl_db)
 
 tl_add_test(test_ui_figures SOURCES figures/test_coefficient_figure.cpp figures/test_run_figures.cpp
-  figures/test_number_format.cpp LIBS tl_figures)
+  LIBS tl_figures)
 tl_add_test(test_ui_plots SOURCES plots/test_figure_render.cpp plots/test_live_channel_plot.cpp
   LIBS tl_ui)
 tl_add_test(test_ui_windows SOURCES windows/test_main_window.cpp windows/test_calibration_wizard.cpp

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 
 namespace tl::ui {
 namespace {
@@ -41,12 +41,6 @@ AxisRange pad(Extent e, bool near_zero_joins, double fallback_lo, double fallbac
   const double margin = 0.05 * span;
   // An axis that zero joined ends at zero: no empty band beyond it.
   return {zero_is_lo ? 0.0 : e.lo - margin, zero_is_hi ? 0.0 : e.hi + margin};
-}
-
-std::string format_k(double k) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", k);
-  return buf;
 }
 
 }  // namespace
@@ -119,7 +113,7 @@ LegendCorner best_legend_corner(const CoefficientFigure& figure, AxisRange x, Ax
 
 std::string measured_legend(const CoefficientFigure& figure, const MeasuredSeries& series) {
   const double k = figure.coverage_factor;
-  const std::string bars = k == 1.0 ? "±u" : "±" + format_k(k) + "u";
+  const std::string bars = k == 1.0 ? "±u" : "±" + format_significant(k) + "u";
   return series.label + " (bars " + bars + ")";
 }
 

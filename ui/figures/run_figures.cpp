@@ -3,19 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 
 namespace tl::ui {
 namespace {
-
-std::string number(double v, const char* fmt = "%g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
 
 // The pitch as set on the rig: rounded to the tolerance's resolution, -0 made 0.
 double setting(double pitch_deg) {
@@ -30,7 +24,9 @@ bool same_pitch(double a, double b) { return std::abs(a - b) < kPitchToleranceDe
 std::string pitch_stem(double pitch_deg) {
   const double p = setting(pitch_deg);
   if (p == 0.0) return "pitch0";
-  return "pitch" + number(p, "%+g");
+  std::string stem = p > 0 ? "pitch+" : "pitch";  // the minus comes with the number
+  stem += format_significant(p);
+  return stem;
 }
 
 std::string pitch_caption(double pitch_deg) {
@@ -40,7 +36,7 @@ std::string pitch_caption(double pitch_deg) {
   // falsely about the concatenation of a literal and a temporary, -Wrestrict.)
   std::string caption = "pitch ";
   caption += p > 0 ? "+" : "\u2212";
-  caption += number(std::abs(p));
+  caption += format_significant(std::abs(p));
   caption += p > 0 ? "° (bow away from wall)" : "° (bow towards wall)";
   return caption;
 }
@@ -90,7 +86,7 @@ std::vector<RunFigure> run_figures(const RunFigureInput& input) {
       for (const auto& [speed10, pts] : by_speed) {
         MeasuredSeries s;
         s.label = "measured, run " + std::to_string(input.run_id);
-        if (by_speed.size() > 1) s.label += ", U = " + number(speed10 / 10.0) + " m/s";
+        if (by_speed.size() > 1) s.label += ", U = " + format_significant(speed10 / 10.0) + " m/s";
         for (const auto& p : pts)
           s.points.push_back(c == Coefficient::Cs ? MeasuredPoint{p.gap_over_d, p.cs, p.u_cs}
                                                   : MeasuredPoint{p.gap_over_d, p.cm, p.u_cm});

@@ -18,7 +18,7 @@
 
 #include "ui/windows/database_browser.hpp"
 #include "ui/plots/live_channel_plot.hpp"
-#include "ui/figures/number_format.hpp"
+#include "common/number_format.hpp"
 #include "ui/windows/point_acquirer.hpp"
 #include "ui/windows/run_view.hpp"
 #include <QInputDialog>

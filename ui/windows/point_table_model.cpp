@@ -5,7 +5,7 @@
 #include <QColor>
 #include <cmath>
 
-#include "ui/figures/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace tl::ui {
 
@@ -96,21 +96,21 @@ QVariant PointTableModel::data(const QModelIndex& index, int role) const {
   if (role != Qt::DisplayRole) return {};
   auto s = [](const std::string& t) { return QString::fromStdString(t); };
   auto pred = [&](const std::optional<double>& v, double u) {
-    return v ? s(format_like(*v, u)) : QString("—");
+    return v ? s(format_like(*v, u)) : s(kNoNumber);
   };
   switch (index.column()) {
     case Sequence:
       return p.sequence;
     case GapOverD:
-      return s(format_value(p.gap_over_d, 3));
+      return s(format_significant_or_dash(p.gap_over_d, 3));
     case Pitch:
-      return QString::number(std::round(p.pitch_deg * 10.0) / 10.0 + 0.0, 'f', 1);
+      return s(format_fixed(std::round(p.pitch_deg * 10.0) / 10.0 + 0.0, 1));
     case Speed:
-      return QString::number(p.speed_mps, 'f', 2);
+      return s(format_fixed(p.speed_mps, 2));
     case Cs:
-      return s(format_with_uncertainty(p.cs, p.u_cs));
+      return s(format_pm(p.cs, p.u_cs));
     case Cm:
-      return s(format_with_uncertainty(p.cm, p.u_cm));
+      return s(format_pm(p.cm, p.u_cm));
     case CsPred:
       return pred(r.cs_pred, p.u_cs);
     case CmPred:

@@ -11,7 +11,6 @@
 #include "common/error.hpp"
 #include "daq/device_factory.hpp"
 #include "db/store.hpp"
-#include "ui/figures/number_format.hpp"
 
 namespace tl::ui {
 namespace {
