@@ -1,15 +1,12 @@
 // tunnellab acquire: one point from the mock tunnel or a Comedi board, as a table or as JSON.
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <stop_token>
-#include <thread>
 
 #include "app/command.hpp"
+#include "app/stop_on_signal.hpp"
 #include "common/error.hpp"
 #include "daq/device_factory.hpp"
 
@@ -30,9 +27,6 @@ struct AcquireArgs {
   std::vector<double> load;
   std::string calibration;
 };
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
 tl::daq::Aref parse_aref(const std::string& s) {
   if (s == "ground") return tl::daq::Aref::Ground;
@@ -97,6 +91,31 @@ void print_table(const tl::daq::Point& p, const tl::daq::DeviceInfo& info) {
               p.scans * p.stats.size(), p.elapsed_s);
 }
 
+// One point; Ctrl-C cancels it (the device is left idle) instead of killing the process
+// mid-command, and the command exits 130, as a shell does.
+tl::daq::Point acquire_point(tl::daq::Device& dev, const std::string& name, bool show_progress) {
+  const tl::app::StopOnSignal stop;
+  tl::daq::ProgressCallback progress;
+  if (show_progress)
+    progress = [](const tl::daq::Progress& pr) {
+      std::fprintf(stderr, "\r%zu/%zu scans", pr.scans_done, pr.scans_total);
+      std::fflush(stderr);
+    };
+  try {
+    tl::daq::Point p = dev.acquire(stop.token(), progress);
+    if (show_progress) std::fprintf(stderr, "\r%*s\r", 40, "");
+    return p;
+  } catch (const tl::daq::AcquisitionError& e) {
+    if (show_progress) std::fprintf(stderr, "\n");
+    if (e.kind() != tl::daq::ErrorKind::Cancelled) throw;
+    std::fprintf(stderr, "tunnellab: %s: point cancelled, nothing was recorded\n", name.c_str());
+    throw CLI::RuntimeError(130);
+  } catch (...) {
+    if (show_progress) std::fprintf(stderr, "\n");
+    throw;
+  }
+}
+
 void run_acquire(const AcquireArgs& a) {
   tl::daq::DeviceOptions opts;
   opts.mock.seed = a.seed;
@@ -123,44 +142,8 @@ void run_acquire(const AcquireArgs& a) {
   dev->configure(cfg);
   const tl::daq::DeviceInfo info = dev->info();
 
-  // Ctrl-C cancels the point (the device is left idle) instead of killing the process mid-command.
-  std::stop_source stop;
-  g_interrupted = false;
-  auto old = std::signal(SIGINT, on_sigint);
-  std::jthread watcher([&](std::stop_token done) {
-    while (!done.stop_requested()) {
-      if (g_interrupted.load()) {
-        stop.request_stop();
-        return;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  });
   const bool show = isatty(STDERR_FILENO) && !a.json;
-  tl::daq::ProgressCallback progress;
-  if (show)
-    progress = [](const tl::daq::Progress& pr) {
-      std::fprintf(stderr, "\r%zu/%zu scans", pr.scans_done, pr.scans_total);
-      std::fflush(stderr);
-    };
-  tl::daq::Point p;
-  try {
-    p = dev->acquire(stop.get_token(), progress);
-  } catch (const tl::daq::AcquisitionError& e) {
-    if (show) std::fprintf(stderr, "\n");
-    std::signal(SIGINT, old);
-    if (e.kind() != tl::daq::ErrorKind::Cancelled) throw;
-    // Interrupted by the person at the keyboard: say so and exit 130, as a shell does.
-    std::fprintf(stderr, "tunnellab: %s: point cancelled, nothing was recorded\n",
-                 a.device.c_str());
-    throw CLI::RuntimeError(130);
-  } catch (...) {
-    if (show) std::fprintf(stderr, "\n");
-    std::signal(SIGINT, old);
-    throw;
-  }
-  if (show) std::fprintf(stderr, "\r%*s\r", 40, "");
-  std::signal(SIGINT, old);
+  const tl::daq::Point p = acquire_point(*dev, a.device, show);
   if (a.json)
     print_json(p, info, a.raw);
   else

@@ -1,4 +1,4 @@
-// Ctrl-C (SIGINT) and SIGTERM as a stop request the session honours between and during points.
+// Ctrl-C (SIGINT) and SIGTERM as a stop request: the one way a command is interrupted.
 #pragma once
 
 #include <pthread.h>
@@ -6,46 +6,60 @@
 
 #include <cstdio>
 #include <stop_token>
+#include <string>
 #include <thread>
 
 namespace tl::app {
 
 // Blocks SIGINT and SIGTERM in every thread and waits for them on one thread of its own, so
-// that no handler runs in the middle of a database write. The first signal requests a stop
-// (the point in progress is discarded, everything stored stays); a second one ends the
-// program at once — SQLite's journal keeps the database whole even then.
+// that no handler runs in the middle of a database write or a device call. The first signal
+// prints `notice` (if any) and requests a stop, which the command honours where it can (the
+// point in progress is discarded, everything stored stays); a second one ends the program at
+// once with status 130 — SQLite's journal keeps the database whole even then.
+// Construct it before any other thread starts: threads inherit the blocked mask.
 class StopOnSignal {
  public:
-  StopOnSignal() {
+  explicit StopOnSignal(std::string notice = {}) : notice_(std::move(notice)) {
     sigemptyset(&set_);
     sigaddset(&set_, SIGINT);
     sigaddset(&set_, SIGTERM);
     sigaddset(&set_, SIGUSR1);  // how the destructor wakes the waiter
     pthread_sigmask(SIG_BLOCK, &set_, nullptr);
+    // A signal that is ignored is discarded even while blocked (a background job of a script
+    // starts with SIGINT ignored): a handler, never run, keeps it pending for sigwait.
+    struct sigaction pending {};
+    pending.sa_handler = [](int) {};
+    sigemptyset(&pending.sa_mask);
+    sigaction(SIGINT, &pending, &old_int_);
+    sigaction(SIGTERM, &pending, &old_term_);
     waiter_ = std::thread([this] {
       for (int n = 0;; ++n) {
         int sig = 0;
         if (sigwait(&set_, &sig) != 0) continue;
         if (sig == SIGUSR1) return;  // our own shutdown
-        if (n == 0) {
-          std::fprintf(stderr, "\nstopping: the point in progress is discarded, every stored point stays "
-                               "(press Ctrl-C again to quit at once)\n");
-          source_.request_stop();
-        } else {
-          std::_Exit(130);
-        }
+        if (n > 0) std::_Exit(130);
+        if (!notice_.empty()) std::fprintf(stderr, "\n%s\n", notice_.c_str());
+        source_.request_stop();
       }
     });
   }
   ~StopOnSignal() {
     pthread_kill(waiter_.native_handle(), SIGUSR1);
     waiter_.join();
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
     pthread_sigmask(SIG_UNBLOCK, &set_, nullptr);
   }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
   std::stop_token token() const { return source_.get_token(); }
 
  private:
+  std::string notice_;
   sigset_t set_;
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
   std::stop_source source_;
   std::thread waiter_;
 };

@@ -40,6 +40,20 @@ PY
 grep -v elapsed_s "$tmp/a.json" >"$tmp/a2"; grep -v elapsed_s "$tmp/b.json" >"$tmp/b2"
 cmp -s "$tmp/a2" "$tmp/b2" || fail "same seed gave a different point"
 
+# Ctrl-C during a long point cancels it: exit status 130, a message, no point printed. (A
+# background job starts with SIGINT ignored; the command must catch it all the same.)
+"$TL" acquire --device mock --samples 100000 --rate 100 --realtime >"$tmp/out" 2>"$tmp/err" &
+pid=$!
+sleep 2
+kill -INT "$pid"
+for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$pid" 2>/dev/null; then kill -KILL "$pid"; fail "Ctrl-C: acquire still running 10 s later"; fi
+wait "$pid"
+rc=$?
+[ $rc -eq 130 ] || fail "Ctrl-C: exit $rc, expected 130"
+grep -q "tunnellab: mock: point cancelled, nothing was recorded" "$tmp/err" || fail "Ctrl-C: no message: $(cat "$tmp/err")"
+[ -s "$tmp/out" ] && fail "Ctrl-C: printed a point anyway"
+
 # No Comedi devices is not an error.
 mkdir "$tmp/dev"
 "$TL" devices --dir "$tmp/dev" >"$tmp/out" 2>&1
