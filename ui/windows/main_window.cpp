@@ -29,11 +29,44 @@
 
 namespace tl::ui {
 
+namespace {
+
+// The last point's statistics, one row per channel.
+QTableWidget* make_channel_table() {
+  auto* channels = new QTableWidget(0, 5);
+  channels->setHorizontalHeaderLabels(
+      {"load cell", "mean (V)", "std (mV)", "p-p (mV)", "clipped"});
+  channels->verticalHeader()->hide();
+  channels->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  channels->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  channels->horizontalHeaderItem(3)->setToolTip("peak to peak: largest minus smallest sample");
+  channels->horizontalHeaderItem(4)->setToolTip(
+      "samples at either end of the converter's range (saturated)");
+  channels->verticalHeader()->setDefaultSectionSize(22);
+  channels->setMinimumHeight(7 * 22 + 6);  // the six load cells without scrolling
+  channels->setMaximumHeight(9 * 22 + 6);
+  return channels;
+}
+
+QString number_text(double v, int decimals) {
+  return QString::fromStdString(format_fixed(v, decimals));
+}
+
+}  // namespace
+
 MainWindow::MainWindow(Options options, QWidget* parent)
     : QMainWindow(parent), options_(std::move(options)) {
   setWindowTitle("TunnelLab");
   acquirer_ = new PointAcquirer(this);
+  build_panes();
+  build_menus();
+  connect_panes();
+  connect_acquirer();
+  connect_session();
+  show_initial_state();
+}
 
+void MainWindow::build_panes() {
   device_bar_ = new DeviceBar(options_.factory);
   device_bar_->set_device_name(options_.device);
   banner_ = new QLabel();
@@ -41,7 +74,34 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   banner_->hide();
 
-  // Acquisition: the live channels, the controls, the last point's statistics.
+  QWidget* acquisition = build_acquisition_pane();
+  run_view_ = new RunView(RunView::Layout::PlotsAboveTable);
+  auto* run_box = new QGroupBox("Current run");
+  auto* run_layout = new QVBoxLayout(run_box);
+  run_layout->addWidget(run_view_);
+
+  auto* tunnel_split = new QSplitter(Qt::Horizontal);
+  tunnel_split->addWidget(acquisition);
+  tunnel_split->addWidget(run_box);
+  tunnel_split->setStretchFactor(0, 2);
+  tunnel_split->setStretchFactor(1, 3);
+
+  browser_ = new DatabaseBrowser();
+  tabs_ = new QTabWidget();
+  tabs_->addTab(tunnel_split, "Tunnel");
+  tabs_->addTab(browser_, "Database");
+
+  auto* central = new QWidget();
+  auto* box = new QVBoxLayout(central);
+  box->setContentsMargins(6, 6, 6, 6);
+  box->addWidget(device_bar_);
+  box->addWidget(banner_);
+  box->addWidget(tabs_, 1);
+  setCentralWidget(central);
+}
+
+// The live channels, the point and session controls, the last point's statistics.
+QWidget* MainWindow::build_acquisition_pane() {
   live_ = new LiveChannelPlot();
   live_->setMinimumSize(420, 240);
   take_ = new QPushButton("Take point");
@@ -62,19 +122,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   controls->addWidget(take_);
   controls->addWidget(cancel_);
   controls->addWidget(stop_session_);
-
-  channels_ = new QTableWidget(0, 5);
-  channels_->setHorizontalHeaderLabels(
-      {"load cell", "mean (V)", "std (mV)", "p-p (mV)", "clipped"});
-  channels_->verticalHeader()->hide();
-  channels_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  channels_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  channels_->horizontalHeaderItem(3)->setToolTip("peak to peak: largest minus smallest sample");
-  channels_->horizontalHeaderItem(4)->setToolTip(
-      "samples at either end of the converter's range (saturated)");
-  channels_->verticalHeader()->setDefaultSectionSize(22);
-  channels_->setMinimumHeight(7 * 22 + 6);  // the six load cells without scrolling
-  channels_->setMaximumHeight(9 * 22 + 6);
+  channels_ = make_channel_table();
 
   auto* acq_box = new QGroupBox("Live load-cell channels");
   auto* acq = new QVBoxLayout(acq_box);
@@ -83,31 +131,10 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   acq->addWidget(progress_);  // a row of its own: "500 / 500 scans" never wraps
   acq->addWidget(point_status_);
   acq->addWidget(channels_);
+  return acq_box;
+}
 
-  run_view_ = new RunView(RunView::Layout::PlotsAboveTable);
-  auto* run_box = new QGroupBox("Current run");
-  auto* run_layout = new QVBoxLayout(run_box);
-  run_layout->addWidget(run_view_);
-
-  auto* tunnel_split = new QSplitter(Qt::Horizontal);
-  tunnel_split->addWidget(acq_box);
-  tunnel_split->addWidget(run_box);
-  tunnel_split->setStretchFactor(0, 2);
-  tunnel_split->setStretchFactor(1, 3);
-
-  browser_ = new DatabaseBrowser();
-  tabs_ = new QTabWidget();
-  tabs_->addTab(tunnel_split, "Tunnel");
-  tabs_->addTab(browser_, "Database");
-
-  auto* central = new QWidget();
-  auto* box = new QVBoxLayout(central);
-  box->setContentsMargins(6, 6, 6, 6);
-  box->addWidget(device_bar_);
-  box->addWidget(banner_);
-  box->addWidget(tabs_, 1);
-  setCentralWidget(central);
-
+void MainWindow::build_menus() {
   auto* file = menuBar()->addMenu("&File");
   auto* open_db = file->addAction("&Open database…");
   connect(open_db, &QAction::triggered, this, [this] {
@@ -128,7 +155,10 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   });
   tunnel->addAction("&Stop the session", this, &MainWindow::stop_session);
   tunnel->addAction("Ca&librate the balance…", this, &MainWindow::open_calibration_wizard);
+}
 
+// The buttons, the device bar and the panes' errors.
+void MainWindow::connect_panes() {
   connect(take_, &QPushButton::clicked, this, &MainWindow::take_point);
   connect(cancel_, &QPushButton::clicked, this, &MainWindow::cancel_point);
   connect(device_bar_, &DeviceBar::device_opened, this, [this] {
@@ -141,6 +171,10 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   connect(browser_, &DatabaseBrowser::error, this,
           [this](const QString& m) { show_message(m, true); });
   connect(run_view_, &RunView::error, this, [this](const QString& m) { show_message(m, true); });
+  connect(stop_session_, &QPushButton::clicked, this, &MainWindow::stop_session);
+}
+
+void MainWindow::connect_acquirer() {
   connect(acquirer_, &PointAcquirer::progress, this,
           [this](qulonglong done, qulonglong total, QVector<double> scan) {
             progress_->setMaximum(static_cast<int>(total));
@@ -148,7 +182,11 @@ MainWindow::MainWindow(Options options, QWidget* parent)
             if (done > 0) live_->add_scan(done - 1, scan);
           });
   connect(acquirer_, &PointAcquirer::finished, this, &MainWindow::point_done);
-  connect(stop_session_, &QPushButton::clicked, this, &MainWindow::stop_session);
+  connect(acquirer_, &PointAcquirer::failed, this, &MainWindow::point_failed);
+}
+
+// A session script's progress, points, prompts and end.
+void MainWindow::connect_session() {
   session_ = new SessionRunner(this);
   connect(session_, &SessionRunner::progress, this,
           [this](qulonglong done, qulonglong total, QVector<double> scan) {
@@ -201,8 +239,9 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     update_actions();
     show_message("The session stopped: " + m, true);
   });
-  connect(acquirer_, &PointAcquirer::failed, this, &MainWindow::point_failed);
+}
 
+void MainWindow::show_initial_state() {
   statusBar()->showMessage("Ready.");
   resize(1400, 860);
   if (!options_.database.empty()) open_database(QString::fromStdString(options_.database.string()));
@@ -282,15 +321,15 @@ void MainWindow::point_done(std::shared_ptr<const daq::Point> point) {
       channels_->setItem(i, col, item);
     };
     cell(0, i < 6 ? QString("l%1").arg(i + 1) : names.value(i));
-    cell(1, QString::number(s.mean_v, 'f', 4));
-    cell(2, QString::number(s.std_v * 1e3, 'f', 2));
-    cell(3, QString::number((s.max_v - s.min_v) * 1e3, 'f', 1));
+    cell(1, number_text(s.mean_v, 4));
+    cell(2, number_text(s.std_v * 1e3, 2));
+    cell(3, number_text((s.max_v - s.min_v) * 1e3, 1));
     cell(4, QString::number(s.out_of_range));
   }
   point_status_->setText(QString("Point taken: %1 scans at %2 Hz in %3 s.")
                              .arg(point->scans)
                              .arg(point->rate_hz)
-                             .arg(point->elapsed_s, 0, 'f', 1));
+                             .arg(number_text(point->elapsed_s, 1)));
   if (out_of_range > 0)
     show_message(QString("%1 samples of this point were at the end of the converter's range "
                          "(saturated): check the load-cell amplifiers and the input range.")

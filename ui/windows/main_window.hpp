@@ -61,6 +61,15 @@ class MainWindow : public QMainWindow {
   void point_acquired(std::shared_ptr<const tl::daq::Point> point);
 
  private:
+  // The constructor's jobs, in the order it does them.
+  void build_panes();
+  QWidget* build_acquisition_pane();
+  void build_menus();
+  void connect_panes();
+  void connect_acquirer();
+  void connect_session();
+  void show_initial_state();
+
   void point_done(std::shared_ptr<const daq::Point> point);
   void point_failed(const QString& message, bool cancelled);
   void set_acquiring(bool on);
