@@ -94,7 +94,7 @@ void print_table(const tl::daq::Point& p, const tl::daq::DeviceInfo& info) {
 // One point; Ctrl-C cancels it (the device is left idle) instead of killing the process
 // mid-command, and the command exits 130, as a shell does.
 tl::daq::Point acquire_point(tl::daq::Device& dev, const std::string& name, bool show_progress) {
-  const tl::app::StopOnSignal stop;
+  const tl::app::StopOnSignal stop("");  // the cancelled point says so itself
   tl::daq::ProgressCallback progress;
   if (show_progress)
     progress = [](const tl::daq::Progress& pr) {

@@ -145,9 +145,7 @@ void record_into(tl::db::Store& store, const RecordOptions& o, tl::session::Sess
     }
   };
 
-  app::StopOnSignal stop_signals(  // not "signals": a Qt keyword macro
-      "stopping: the point in progress is discarded, every stored point stays (press Ctrl-C "
-      "again to quit at once)");
+  app::StopOnSignal stop_signals;  // not "signals": a Qt keyword macro
   session::Session s({store, device, mock}, h, obs, stop_signals.token());
   session::Outcome out;
   if (auto* c = std::get_if<session::CalibrationScript>(&script.body)) {

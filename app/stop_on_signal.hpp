@@ -19,7 +19,12 @@ namespace tl::app {
 // Construct it before any other thread starts: threads inherit the blocked mask.
 class StopOnSignal {
  public:
-  explicit StopOnSignal(std::string notice = {}) : notice_(std::move(notice)) {
+  // What a session does with the first signal; a command with a message of its own passes "".
+  static constexpr const char* kSessionNotice =
+      "stopping: the point in progress is discarded, every stored point stays (press Ctrl-C "
+      "again to quit at once)";
+
+  explicit StopOnSignal(std::string notice = kSessionNotice) : notice_(std::move(notice)) {
     sigemptyset(&set_);
     sigaddset(&set_, SIGINT);
     sigaddset(&set_, SIGTERM);
