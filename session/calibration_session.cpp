@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "calibration/schedule.hpp"
-#include "session/format.hpp"
+#include "common/number_format.hpp"
 #include "session/records.hpp"
 #include "session/session_context.hpp"
 

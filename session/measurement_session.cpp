@@ -10,7 +10,7 @@
 #include "common/read_file.hpp"
 #include "common/version.hpp"
 #include "model/io/vehicle_file.hpp"
-#include "session/format.hpp"
+#include "common/number_format.hpp"
 #include "session/mock_loads.hpp"
 #include "session/point_reduction.hpp"
 #include "session/records.hpp"

@@ -2,7 +2,8 @@
 // left after the shaft-pressure correction, fitted against U (the window-deflection fit).
 #include "calibration/corrections.hpp"
 #include "calibration/dynamometer.hpp"
-#include "session/format.hpp"
+#include "common/number_format.hpp"
+#include "session/speed_text.hpp"
 #include "session/records.hpp"
 #include "session/session_context.hpp"
 

@@ -7,7 +7,6 @@
 
 #include "common/error.hpp"
 #include "session/run_session.hpp"
-#include "ui/figures/number_format.hpp"
 
 namespace tl::ui {
 namespace {
