@@ -5,6 +5,7 @@
 
 #include "app/command.hpp"
 #include "app/progress_bar.hpp"
+#include "calibration/report_text.hpp"
 #include "session/format.hpp"
 #include "session/rig.hpp"
 #include "session/script.hpp"
@@ -150,18 +151,7 @@ void record_into(tl::db::Store& store, const RecordOptions& o, tl::session::Sess
   if (auto* c = std::get_if<session::CalibrationScript>(&script.body)) {
     calibration::CalibrationFile file;
     out = s.calibrate(*c, &file);
-    if (out.complete) {
-      const auto& r = file.report;
-      std::cout << "calibration matrix C (" << file.units.force << "/V, " << file.units.force << "·"
-                << file.units.length << "/V):\n";
-      for (int i = 0; i < 6; ++i) {
-        std::cout << "  " << kLoadNames[i];
-        for (int j = 0; j < 6; ++j) std::cout << "  " << session::format_fixed(r.C(i, j), 5);
-        std::cout << "   rms residual " << session::format_fixed(r.residual_rms_percent(i), 3)
-                  << " % of max load\n";
-      }
-      std::cout << "condition number of L: " << session::format_fixed(r.condition, 1) << "\n";
-    }
+    if (out.complete) std::cout << calibration::summary_text(file);
   } else if (auto* t = std::get_if<session::TareScript>(&script.body)) {
     out = s.tare(*t);
   } else {

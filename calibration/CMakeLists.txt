@@ -4,9 +4,11 @@ add_library(tl_calibration STATIC
   schedule.cpp
   matrix_fit.cpp
   calibration_file.cpp
+  legacy_checksum.cpp
+  report_text.cpp
   cases_csv.cpp
   corrections.cpp
   dynamometer.cpp
   reduction.cpp)
 target_link_libraries(tl_calibration PUBLIC tl_common Eigen3::Eigen tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json PRIVATE tl_sha256)

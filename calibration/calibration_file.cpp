@@ -1,33 +1,30 @@
-// The calibration file: JSON with a checksum over its payload, written atomically.
+// The calibration file: JSON with a SHA-256 checksum over its payload, written atomically.
 #include "calibration/calibration_file.hpp"
 
-#include <unistd.h>
-
-#include <cinttypes>
-#include <cstdio>
 #include <ctime>
-#include <fstream>
-#include <sstream>
 
+#include "calibration/legacy_checksum.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/read_file.hpp"
+#include "common/sha256.hpp"
 
 namespace tl::calibration {
 namespace {
 
 constexpr const char* kFormat = "tunnellab-calibration";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;        // written: the payload's SHA-256
+constexpr int kLegacyVersion = 1;  // still read: the payload's FNV-1a (legacy_checksum.hpp)
 
-std::string fnv1a64(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "fnv1a64:%016" PRIx64, h);
-  return buf;
+// payload.dump() is canonical (nlohmann::json sorts keys and writes the shortest round-trip
+// numbers), so the same payload always has the same sum.
+std::string payload_checksum(const nlohmann::json& payload) {
+  return "sha256:" + sha256_hex(payload.dump());
+}
+
+bool checksum_matches(int version, const nlohmann::json& payload, const std::string& checksum) {
+  if (version == kLegacyVersion) return legacy_v1_checksum_matches(payload.dump(), checksum);
+  return payload_checksum(payload) == checksum;
 }
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
@@ -130,7 +127,7 @@ nlohmann::json to_json(const CalibrationFile& file) {
   nlohmann::json doc;
   doc["format"] = kFormat;
   doc["version"] = kVersion;
-  doc["checksum"] = fnv1a64(payload.dump());
+  doc["checksum"] = payload_checksum(payload);
   doc["payload"] = std::move(payload);
   return doc;
 }
@@ -143,15 +140,17 @@ CalibrationFile from_json_checked(const nlohmann::json& doc, const std::string& 
     throw InputError(
         source, 0, "format",
         std::string("not a TunnelLab calibration file (expected \"") + kFormat + "\")");
-  if (doc.value("version", 0) != kVersion)
+  const int version = doc.value("version", 0);
+  if (version != kVersion && version != kLegacyVersion)
     throw InputError(source, 0, "version",
                      "calibration file version " + doc.value("version", nlohmann::json()).dump() +
-                         " is not supported (this program reads version " +
-                         std::to_string(kVersion) + ")");
+                         " is not supported (this program reads versions " +
+                         std::to_string(kLegacyVersion) + " and " + std::to_string(kVersion) +
+                         ")");
   const auto checksum = field<std::string>(doc, "checksum", source, "");
   if (!doc.contains("payload")) throw InputError(source, 0, "payload", "is missing");
   const nlohmann::json& p = doc.at("payload");
-  if (fnv1a64(p.dump()) != checksum)
+  if (!checksum_matches(version, p, checksum))
     throw InputError(source, 0, "checksum",
                      "does not match the contents: the file is corrupted or was edited by hand; "
                      "recalibrate or restore it from the database or a backup");

@@ -24,9 +24,10 @@ struct CalibrationFile {
 // Fits the cases and stamps the current UTC time.
 CalibrationFile make_calibration_file(LoadCases cases, LoadUnits units, std::string source);
 
-// JSON document: {"format":"tunnellab-calibration","version":1,"payload":{...},
-// "checksum":"fnv1a64:<16 hex>"}; the checksum is FNV-1a 64 over payload.dump() (keys sorted,
-// shortest round-trip numbers), so any edit of the payload is detected.
+// JSON document: {"format":"tunnellab-calibration","version":2,"payload":{...},
+// "checksum":"sha256:<64 hex>"}; the checksum is SHA-256 over payload.dump() (keys sorted,
+// shortest round-trip numbers), so any edit of the payload is detected. Version-1 files (an
+// FNV-1a checksum, "fnv1a64:<16 hex>") are still read and checked (legacy_checksum.hpp).
 nlohmann::json to_json(const CalibrationFile& file);
 std::string to_json_text(const CalibrationFile& file);
 

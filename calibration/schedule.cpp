@@ -1,23 +1,15 @@
 // Reading the TOML calibration schedule and turning its sequences into load cases.
 #include "calibration/schedule.hpp"
 
-#include <toml++/toml.h>
-
 #include <Eigen/Geometry>
-#include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <initializer_list>
 #include <sstream>
 
-#include "common/closest_match.hpp"
 #include "common/error.hpp"
 #include "common/read_file.hpp"
+#include "common/toml_table.hpp"
 
 namespace tl::calibration {
 namespace {
-
-int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
 
 std::string format_weight(double w) {
   std::ostringstream s;
@@ -25,44 +17,31 @@ std::string format_weight(double w) {
   return s.str();
 }
 
-std::vector<double> number_array(const toml::node& node, std::size_t expected,
-                                 const std::string& file, const std::string& field) {
-  const auto* arr = node.as_array();
-  if (!arr) throw InputError(file, line_of(node), field, "expected an array of numbers");
-  if (expected != 0 && arr->size() != expected)
-    throw InputError(
-        file, line_of(node), field,
-        "expected " + std::to_string(expected) + " numbers, found " + std::to_string(arr->size()));
-  std::vector<double> out;
-  for (const auto& el : *arr) {
-    const auto v = el.value<double>();  // integers are accepted and widened
-    if (!v || !std::isfinite(*v))
-      throw InputError(file, line_of(el), field, "expected a finite number");
-    out.push_back(*v);
+Sequence parse_sequence(TomlTable& t, int index) {
+  Sequence s;
+  s.name = t.get_or<std::string>("name", std::to_string(index));
+  t.rename("sequence '" + s.name + "'");
+  // A key the schedule does not know is a typo ("armm"), never silently ignored: the sequence
+  // would otherwise be calibrated with a default the operator did not mean.
+  t.only_keys({"direction", "arm", "weights", "readings"});
+  for (const char* key : {"direction", "arm", "weights"})
+    if (!t.has(key)) t.fail(key, "is missing");
+  s.direction = *t.vector3("direction");
+  const double norm = s.direction.norm();
+  if (norm == 0.0) t.fail("direction", "must not be zero");
+  s.direction /= norm;
+  s.arm = *t.vector3("arm");
+  s.weights = *t.numbers("weights");
+  if (s.weights.empty()) t.fail("weights", "is empty");
+  for (double w : s.weights)
+    if (w <= 0.0) t.fail("weights", "weights must be positive (a pull reverses by its direction)");
+  if (auto rows = t.number_rows("readings", 6)) {
+    if (rows->size() != s.weights.size())
+      t.fail("readings", "expected one row of six volts per weight (" +
+                             std::to_string(s.weights.size()) + ")");
+    for (const auto& row : *rows) s.readings.push_back(Eigen::Map<const Load6>(row.data()));
   }
-  return out;
-}
-
-Eigen::Vector3d vec3(const toml::node& node, const std::string& file, const std::string& field) {
-  const auto v = number_array(node, 3, file, field);
-  return {v[0], v[1], v[2]};
-}
-
-// A key the schedule does not know is a typo ("armm"), never silently ignored: the sequence
-// would otherwise be calibrated with a default the operator did not mean.
-void only_keys(const toml::table& t, std::initializer_list<const char*> known,
-               const std::string& file, const std::string& where) {
-  std::vector<std::string> names(known.begin(), known.end());
-  for (const auto& [key, node] : t) {
-    const std::string k(key.str());
-    if (std::find(names.begin(), names.end(), k) != names.end()) continue;
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    const std::string near = closest_match(k, names);
-    throw InputError(file, line_of(node), where.empty() ? k : where + "." + k,
-                     "unknown key" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                         "; expected one of: " + list);
-  }
+  return s;
 }
 
 }  // namespace
@@ -119,64 +98,22 @@ LoadCases recorded_cases(const Schedule& schedule) {
 }
 
 Schedule parse_schedule(std::string_view toml_text, const std::string& file_name) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, file_name);
-  } catch (const toml::parse_error& e) {
-    throw InputError(file_name, static_cast<int>(e.source().begin.line), "",
-                     std::string(e.description()));
-  }
+  const toml::table doc = parse_toml(toml_text, file_name);
+  TomlTable top(doc, file_name, "");
+  top.only_keys({"units", "sequence"});
   Schedule schedule;
-  only_keys(root, {"units", "sequence"}, file_name, "");
-  if (const auto* units = root["units"].as_table()) {
-    only_keys(*units, {"force", "length"}, file_name, "units");
-    const auto force = (*units)["force"].value<std::string>();
-    const auto length = (*units)["length"].value<std::string>();
-    schedule.units =
-        make_load_units(force.value_or("lb"), length.value_or("in"), file_name, line_of(*units));
+  if (auto units = top.table("units")) {
+    units->only_keys({"force", "length"});
+    schedule.units = make_load_units(units->get_or<std::string>("force", "lb"),
+                                     units->get_or<std::string>("length", "in"), file_name,
+                                     units->line());
   }
-  const auto* seqs = root["sequence"].as_array();
-  if (!seqs || seqs->empty())
+  auto sequences = top.tables("sequence");
+  if (sequences.empty())
     throw InputError(file_name, 0, "sequence",
                      "no [[sequence]] tables: a schedule needs at least one");
   int index = 0;
-  for (const auto& node : *seqs) {
-    ++index;
-    const auto* t = node.as_table();
-    if (!t) throw InputError(file_name, line_of(node), "sequence", "expected a table");
-    Sequence s;
-    s.name = (*t)["name"].value<std::string>().value_or(std::to_string(index));
-    const std::string where = "sequence '" + s.name + "'";
-    const int line = line_of(node);
-    only_keys(*t, {"name", "direction", "arm", "weights", "readings"}, file_name, where);
-    for (const char* key : {"direction", "arm", "weights"})
-      if (!t->contains(key)) throw InputError(file_name, line, where + "." + key, "is missing");
-    s.direction = vec3(*t->get("direction"), file_name, where + ".direction");
-    const double norm = s.direction.norm();
-    if (norm == 0.0)
-      throw InputError(file_name, line_of(*t->get("direction")), where + ".direction",
-                       "must not be zero");
-    s.direction /= norm;
-    s.arm = vec3(*t->get("arm"), file_name, where + ".arm");
-    s.weights = number_array(*t->get("weights"), 0, file_name, where + ".weights");
-    if (s.weights.empty()) throw InputError(file_name, line, where + ".weights", "is empty");
-    for (double w : s.weights)
-      if (w <= 0.0)
-        throw InputError(file_name, line_of(*t->get("weights")), where + ".weights",
-                         "weights must be positive (a pull reverses by its direction)");
-    if (const auto* r = t->get("readings")) {
-      const auto* rows = r->as_array();
-      if (!rows || rows->size() != s.weights.size())
-        throw InputError(
-            file_name, line_of(*r), where + ".readings",
-            "expected one row of six volts per weight (" + std::to_string(s.weights.size()) + ")");
-      for (const auto& row : *rows) {
-        const auto v = number_array(row, 6, file_name, where + ".readings");
-        s.readings.push_back(Eigen::Map<const Load6>(v.data()));
-      }
-    }
-    schedule.sequences.push_back(std::move(s));
-  }
+  for (auto& t : sequences) schedule.sequences.push_back(parse_sequence(t, ++index));
   return schedule;
 }
 

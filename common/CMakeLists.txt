@@ -2,3 +2,7 @@
 add_library(tl_common INTERFACE)
 target_include_directories(tl_common INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(tl_common INTERFACE Eigen3::Eigen tomlplusplus::tomlplusplus)
+
+# tl_sha256: the one hash (SHA-256 through OpenSSL), for the database and the calibration files.
+add_library(tl_sha256 STATIC sha256.cpp)
+target_link_libraries(tl_sha256 PUBLIC tl_common PRIVATE OpenSSL::Crypto)

@@ -3,6 +3,7 @@
 
 #include <toml++/toml.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -26,7 +27,7 @@ inline toml::table parse_toml(std::string_view text, const std::string& file) {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     throw InputError(file, static_cast<int>(e.source().begin.line), "",
-                     std::string(e.description()));
+                     "not valid TOML: " + std::string(e.description()));
   }
 }
 
@@ -45,6 +46,11 @@ class TomlTable {
   int line(std::string_view key) const {
     const toml::node* n = table_->get(key);
     return n ? toml_line(*n) : line();
+  }
+  // The line of element `index` of the list `key` (a long list spans lines).
+  int line(std::string_view key, std::size_t index) const {
+    const toml::array* a = table_->get_as<toml::array>(key);
+    return a && index < a->size() ? toml_line((*a)[index]) : line(key);
   }
   bool has(std::string_view key) const { return table_->contains(key); }
   bool is_string(std::string_view key) const {
@@ -86,6 +92,10 @@ class TomlTable {
     } else if constexpr (std::is_same_v<T, bool>) {
       if (auto v = n->value_exact<bool>()) return *v;
       fail(key, "expected true or false, found " + describe(*n));
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      return numbers(key);
+    } else if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
+      return vector3(key);
     } else {
       static_assert(std::is_same_v<T, std::string>, "unsupported TOML field type");
       if (auto v = n->value_exact<std::string>()) return *v;
@@ -113,18 +123,36 @@ class TomlTable {
     used_.insert(std::string(key));
     const toml::node* n = table_->get(key);
     if (!n) return std::nullopt;
-    if (n->is_number()) return std::vector<double>{*optional<double>(key)};
+    return numbers_in(*n, field(key), 0);
+  }
+
+  // A list of exactly `count` numbers ("expected 3 numbers, found 2" otherwise).
+  std::optional<std::vector<double>> numbers(std::string_view key, std::size_t count) {
+    used_.insert(std::string(key));
+    const toml::node* n = table_->get(key);
+    if (!n) return std::nullopt;
+    return numbers_in(*n, field(key), count);
+  }
+
+  // A point or direction written [x, y, z].
+  std::optional<Eigen::Vector3d> vector3(std::string_view key) {
+    const auto v = numbers(key, 3);
+    if (!v) return std::nullopt;
+    return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+  }
+
+  // A list of rows of `columns` numbers each ([[1, 2, 3], [4, 5, 6]]).
+  std::optional<std::vector<std::vector<double>>> number_rows(std::string_view key,
+                                                              std::size_t columns) {
+    used_.insert(std::string(key));
+    const toml::node* n = table_->get(key);
+    if (!n) return std::nullopt;
     const toml::array* a = n->as_array();
-    if (!a) fail(key, "expected a list of numbers, found " + describe(*n));
-    std::vector<double> out;
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      auto v = (*a)[i].value<double>();
-      if (!v || !std::isfinite(*v))
-        throw InputError(file_, toml_line((*a)[i]), field(key) + "[" + std::to_string(i) + "]",
-                         "expected a finite number, found " + describe((*a)[i]));
-      out.push_back(*v);
-    }
-    return out;
+    if (!a) fail(key, "expected a list of rows of numbers, found " + describe(*n));
+    std::vector<std::vector<double>> rows;
+    for (std::size_t i = 0; i < a->size(); ++i)
+      rows.push_back(numbers_in((*a)[i], field(key) + "[" + std::to_string(i) + "]", columns));
+    return rows;
   }
 
   // A sub-table (or nothing when absent).
@@ -144,7 +172,7 @@ class TomlTable {
     const toml::node* n = table_->get(key);
     if (!n) return out;
     const toml::array* a = n->as_array();
-    if (!a || !a->is_array_of_tables())
+    if (!a || (!a->empty() && !a->is_array_of_tables()))
       fail(key, "expected an array of tables [[" + field(key) + "]], found " + describe(*n));
     for (std::size_t i = 0; i < a->size(); ++i)
       out.emplace_back(*(*a)[i].as_table(), file_, field(key) + "[" + std::to_string(i) + "]");
@@ -155,6 +183,18 @@ class TomlTable {
   void allow(std::initializer_list<std::string_view> keys) {
     for (auto k : keys) used_.insert(std::string(k));
   }
+
+  // Refuses, before anything more is read, any key that is neither among `keys` nor read
+  // already: a misspelt required key ("diamter") is then named as the typo it is, not as the
+  // key it was meant to be missing.
+  void only_keys(std::initializer_list<std::string_view> keys) {
+    allow(keys);
+    finish();
+  }
+
+  // Names this table in messages as a person calls it ("sequence 'Fx'") instead of by its
+  // place in an array ("sequence[0]").
+  void rename(std::string path) { path_ = std::move(path); }
 
   // Refuses any key that was not read or allowed, naming its line and the keys expected.
   void finish() const {
@@ -189,6 +229,32 @@ class TomlTable {
   }
 
  private:
+  // The numbers of a list (or of a single number, a list of one); `count` 0 takes any length.
+  std::vector<double> numbers_in(const toml::node& n, const std::string& name,
+                                 std::size_t count) const {
+    std::vector<double> out;
+    if (n.is_number()) {
+      out.push_back(*n.value<double>());
+      if (!std::isfinite(out.back()))
+        throw InputError(file_, toml_line(n), name, "expected a finite number, found " + describe(n));
+    } else if (const toml::array* a = n.as_array()) {
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        auto v = (*a)[i].value<double>();  // integers are accepted where reals go
+        if (!v || !std::isfinite(*v))
+          throw InputError(file_, toml_line((*a)[i]), name + "[" + std::to_string(i) + "]",
+                           "expected a finite number, found " + describe((*a)[i]));
+        out.push_back(*v);
+      }
+    } else {
+      throw InputError(file_, toml_line(n), name, "expected a list of numbers, found " + describe(n));
+    }
+    if (count != 0 && out.size() != count)
+      throw InputError(file_, toml_line(n), name,
+                       "expected " + std::to_string(count) + " numbers, found " +
+                           std::to_string(out.size()));
+    return out;
+  }
+
   const toml::table* table_;
   std::string file_;
   std::string path_;

@@ -1,5 +1,4 @@
 # tl_db: the SQLite store (schema, migrations, records, the recorder's store and the GUI's reader).
-find_package(OpenSSL REQUIRED)
 add_library(tl_db STATIC
   database.cpp
   migrations.cpp
@@ -13,5 +12,5 @@ add_library(tl_db STATIC
   sql_values.cpp
   store.cpp
   utc_time.cpp)
-target_link_libraries(tl_db PUBLIC tl_common SQLiteCpp sqlite3 nlohmann_json::nlohmann_json
-  PRIVATE OpenSSL::Crypto)
+target_link_libraries(tl_db PUBLIC tl_common tl_sha256 SQLiteCpp sqlite3
+  nlohmann_json::nlohmann_json)

@@ -1,30 +1,10 @@
+// The database's calibration checksum, on the one SHA-256 (common/sha256.hpp).
 #include "db/hashes.hpp"
 
-#include <openssl/evp.h>
-
-#include <array>
 #include <bit>
 #include <cstdint>
-#include <cstring>
-
-#include "common/error.hpp"
 
 namespace tl::db {
-
-std::string sha256_hex(std::string_view bytes) {
-  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
-  unsigned int length = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), digest.data(), &length, EVP_sha256(), nullptr) != 1)
-    throw tl::StorageError("SHA-256 computation failed (OpenSSL)");
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hex;
-  hex.reserve(2 * length);
-  for (unsigned int i = 0; i < length; ++i) {
-    hex += kHex[digest[i] >> 4];
-    hex += kHex[digest[i] & 0xF];
-  }
-  return hex;
-}
 
 std::string calibration_checksum(const tl::Matrix6& matrix, std::string_view cases_json) {
   std::string bytes;

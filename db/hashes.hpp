@@ -5,11 +5,9 @@
 #include <string_view>
 
 #include "common/load.hpp"
+#include "common/sha256.hpp"
 
 namespace tl::db {
-
-// The SHA-256 of the bytes, as 64 lowercase hex digits (as `sha256sum` prints it).
-std::string sha256_hex(std::string_view bytes);
 
 // A calibration's checksum: SHA-256 of the 36 matrix elements row by row as little-endian IEEE
 // doubles, followed by the bytes of cases_json. Changes if any element changes by one ulp.

@@ -8,5 +8,5 @@ tl_add_test(calibration_tests
     test_dynamometer.cpp
     test_corrections.cpp
     test_reduction.cpp
-  LIBS tl_calibration
+  LIBS tl_calibration tl_sha256
   LABELS unit)

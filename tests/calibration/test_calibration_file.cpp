@@ -10,6 +10,8 @@
 
 #include "calibration/calibration_file.hpp"
 #include "common/error.hpp"
+#include "common/read_file.hpp"
+#include "common/sha256.hpp"
 #include "tests/calibration/synthetic.hpp"
 
 namespace tl::calibration {
@@ -44,7 +46,11 @@ std::string refusal(const std::string& text) {
   return "(accepted)";
 }
 
-// FNV-1a 64 written out again here, to re-sign an edited payload like a careless tool would.
+// The checksum of the current format, recomputed to re-sign an edited payload like a careless
+// tool would.
+std::string sha256(const std::string& s) { return "sha256:" + sha256_hex(s); }
+
+// FNV-1a 64 written out again here, the checksum of version-1 files, to make such a file.
 std::string fnv(const std::string& s) {
   std::uint64_t h = 14695981039346656037ULL;
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
@@ -83,7 +89,7 @@ TEST(CalibrationFile, AChangedDigitIsRefusedAsCorrupted) {
 TEST(CalibrationFile, AHandEditedCWithAFreshChecksumIsRefused) {
   auto doc = to_json(sample());
   doc["payload"]["report"]["C"][2][3] = 5.5;
-  doc["checksum"] = fnv(doc["payload"].dump());
+  doc["checksum"] = sha256(doc["payload"].dump());
   EXPECT_THAT(refusal(doc.dump()),
               HasSubstr("report.C: does not follow from the stored cases (row 3)"));
 }
@@ -98,15 +104,56 @@ TEST(CalibrationFile, TruncatedOrForeignFilesAreRefused) {
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("version 7 is not supported"));
   doc = to_json(sample());
   doc["payload"].erase("cases");
-  doc["checksum"] = fnv(doc["payload"].dump());
+  doc["checksum"] = sha256(doc["payload"].dump());
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("payload.cases: is missing"));
   doc = to_json(sample());
   doc["payload"]["cases"][3]["readings"] = "volts";
-  doc["checksum"] = fnv(doc["payload"].dump());
+  doc["checksum"] = sha256(doc["payload"].dump());
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("cases[3].readings: has the wrong type"));
   doc = to_json(sample());
   doc["version"] = "one";  // a type nlohmann would throw on: still a clear InputError
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("cal.json"));
+}
+
+TEST(CalibrationFile, IsWrittenAsVersion2WithASha256Checksum) {
+  const auto doc = to_json(sample());
+  EXPECT_EQ(doc["version"], 2);
+  EXPECT_EQ(doc["checksum"], sha256(doc["payload"].dump()));
+}
+
+// A file `tunnellab calibrate --cases table-5.2-5lb.csv --out` wrote before version 2 (the 5 lb
+// case of each Table 5.2 sequence; house a67312e): labs keep such files, and must never lose one.
+const fs::path kVersion1File = TL_SOURCE_DIR "/tests/calibration/fixtures/calibration-v1.json";
+
+TEST(CalibrationFile, AVersion1FileStillLoadsWithItsFnvChecksumChecked) {
+  const auto f = load_calibration(kVersion1File);
+  EXPECT_EQ(f.cases.size(), 9u);
+  EXPECT_EQ(f.units.force, "lb");
+  EXPECT_EQ(f.source, "table-5.2-5lb.csv");
+  std::string text = tl::read_file(kVersion1File);
+  const auto pos = text.find("\"readings\"");
+  ASSERT_NE(pos, std::string::npos);
+  const auto digit = text.find_first_of("123456789", pos);
+  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  EXPECT_THAT(refusal(text), HasSubstr("cal.json: checksum: does not match the contents"));
+}
+
+TEST(CalibrationFile, AVersion1DocumentIsCheckedByItsOwnSumOnly) {
+  auto doc = to_json(sample());
+  doc["version"] = 1;
+  doc["checksum"] = fnv(doc["payload"].dump());
+  EXPECT_EQ(refusal(doc.dump()), "(accepted)");
+  doc["payload"]["report"]["C"][2][3] = 5.5;
+  doc["checksum"] = fnv(doc["payload"].dump());
+  EXPECT_THAT(refusal(doc.dump()),
+              HasSubstr("report.C: does not follow from the stored cases (row 3)"));
+  // FNV-1a is the old format's sum only: a version-2 file signed with it is refused.
+  doc = to_json(sample());
+  doc["checksum"] = fnv(doc["payload"].dump());
+  EXPECT_THAT(refusal(doc.dump()), HasSubstr("cal.json: checksum: does not match the contents"));
+  doc["version"] = 1;
+  doc["checksum"] = sha256(doc["payload"].dump());
+  EXPECT_THAT(refusal(doc.dump()), HasSubstr("cal.json: checksum: does not match the contents"));
 }
 
 TEST(CalibrationFile, SavingIntoAMissingFolderFailsAndLeavesNothing) {

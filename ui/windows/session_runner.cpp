@@ -3,51 +3,19 @@
 
 #include <QMetaObject>
 #include <QPointer>
-#include <sstream>
 
+#include "calibration/report_text.hpp"
 #include "session/rig.hpp"
 #include "session/script.hpp"
 #include "session/session.hpp"
 #include "common/error.hpp"
 #include "daq/device_factory.hpp"
 #include "db/store.hpp"
-#include "ui/figures/number_format.hpp"
 
 namespace tl::ui {
 namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
-
-// The report a balance engineer reads first: C, the residuals per component, the condition.
-std::string report_text(const calibration::CalibrationFile& file) {
-  const auto& r = file.report;
-  std::ostringstream out;
-  out << "Calibration matrix C (" << file.units.force << "/V, " << file.units.force << "·"
-      << file.units.length << "/V), " << r.cases << " cases; rms residual in % of the largest "
-      << "load applied on the component:\n";
-  for (int i = 0; i < 6; ++i) {
-    out << "  " << kLoadNames[static_cast<std::size_t>(i)];
-    for (int j = 0; j < 6; ++j) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, " %11.5f", r.C(i, j));
-      out << buf;
-    }
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "   rms residual %.3f %% of max load",
-                  r.residual_rms_percent(i));
-    out << buf << "\n";
-  }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "Condition number of L: %.1f", r.condition);
-  out << buf;
-  if (r.has_leave_one_out) {
-    double worst = 0;
-    for (int i = 0; i < 6; ++i) worst = std::max(worst, r.loo_rms_percent(i));
-    std::snprintf(buf, sizeof buf, "\nLeave-one-out rms, worst component: %.3f %%", worst);
-    out << buf;
-  }
-  return out.str();
-}
 
 }  // namespace
 
@@ -133,7 +101,7 @@ void SessionRunner::run_session(const Request& request, std::stop_token stop, bo
     kind = "calibration";
     calibration::CalibrationFile file;
     out = s.calibrate(*c, &file);
-    if (out.complete) report = q(report_text(file));
+    if (out.complete) report = q(calibration::summary_text(file, {.standalone = true}));
   } else if (auto* t = std::get_if<session::TareScript>(&script.body)) {
     kind = "tare";
     out = s.tare(*t);
