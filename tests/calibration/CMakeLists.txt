@@ -5,6 +5,7 @@ tl_add_test(calibration_tests
     test_schedule.cpp
     test_cases_csv.cpp
     test_calibration_file.cpp
+    test_report_text.cpp
     test_dynamometer.cpp
     test_corrections.cpp
     test_reduction.cpp

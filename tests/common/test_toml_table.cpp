@@ -74,3 +74,31 @@ TEST(TomlTable, NonFiniteNumbersAreRefused) {
   EXPECT_NE(error_of([&] { t.required<double>("x"); }).find("finite"), std::string::npos);
   EXPECT_NE(error_of([&] { t.numbers("y"); }).find("finite"), std::string::npos);
 }
+
+TEST(TomlTable, ListsOfAGivenLengthVectorsAndRows) {
+  auto doc = tl::parse_toml(
+      "arm = [0, 0, 8]\nshort = [1, 2]\nrows = [[1, 2], [3, 4]]\nbad_row = [[1, 2], [3]]\n",
+      "s.toml");
+  auto t = top(doc);
+  EXPECT_EQ(*t.vector3("arm"), Eigen::Vector3d(0, 0, 8));
+  EXPECT_FALSE(t.vector3("absent"));
+  EXPECT_EQ(error_of([&] { t.vector3("short"); }), "s.toml:2: short: expected 3 numbers, found 2");
+  const auto rows = t.number_rows("rows", 2);
+  ASSERT_TRUE(rows);
+  EXPECT_EQ((*rows)[1], (std::vector<double>{3, 4}));
+  EXPECT_EQ(error_of([&] { t.number_rows("bad_row", 2); }),
+            "s.toml:4: bad_row[1]: expected 2 numbers, found 1");
+  EXPECT_EQ(t.line("bad_row", 1), 4);
+}
+
+TEST(TomlTable, OnlyKeysRefusesATypoBeforeTheKeyItMisspells) {
+  auto doc = tl::parse_toml("[[seq]]\nname = \"a\"\nwieghts = [1]\n", "s.toml");
+  auto seqs = top(doc).tables("seq");
+  ASSERT_EQ(seqs.size(), 1u);
+  EXPECT_EQ(seqs[0].field("name"), "seq[0].name");
+  seqs[0].rename("sequence 'a'");
+  (void)seqs[0].required<std::string>("name");
+  EXPECT_EQ(error_of([&] { seqs[0].only_keys({"weights"}); }),
+            "s.toml:3: sequence 'a'.wieghts: unknown key (did you mean 'weights'?); expected one "
+            "of: name, weights");
+}
