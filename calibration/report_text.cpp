@@ -120,8 +120,8 @@ std::string summary_text(const CalibrationFile& file, SummaryOptions options) {
   s += options.standalone ? "Condition" : "condition";
   s += " number of L: " + decimals(r.condition, 1) + "\n";
   if (options.standalone && r.has_leave_one_out)
-    s += "Leave-one-out rms, worst component: " + decimals(r.loo_rms_percent.maxCoeff(), 3) +
-         " %\n";
+    s +=
+        "Leave-one-out rms, worst component: " + decimals(r.loo_rms_percent.maxCoeff(), 3) + " %\n";
   return s;
 }
 

@@ -37,8 +37,8 @@ Sequence parse_sequence(TomlTable& t, int index) {
     if (w <= 0.0) t.fail("weights", "weights must be positive (a pull reverses by its direction)");
   if (auto rows = t.number_rows("readings", 6)) {
     if (rows->size() != s.weights.size())
-      t.fail("readings", "expected one row of six volts per weight (" +
-                             std::to_string(s.weights.size()) + ")");
+      t.fail("readings",
+             "expected one row of six volts per weight (" + std::to_string(s.weights.size()) + ")");
     for (const auto& row : *rows) s.readings.push_back(Eigen::Map<const Load6>(row.data()));
   }
   return s;
@@ -104,9 +104,9 @@ Schedule parse_schedule(std::string_view toml_text, const std::string& file_name
   Schedule schedule;
   if (auto units = top.table("units")) {
     units->only_keys({"force", "length"});
-    schedule.units = make_load_units(units->get_or<std::string>("force", "lb"),
-                                     units->get_or<std::string>("length", "in"), file_name,
-                                     units->line());
+    schedule.units =
+        make_load_units(units->get_or<std::string>("force", "lb"),
+                        units->get_or<std::string>("length", "in"), file_name, units->line());
   }
   auto sequences = top.tables("sequence");
   if (sequences.empty())

@@ -236,7 +236,8 @@ class TomlTable {
     if (n.is_number()) {
       out.push_back(*n.value<double>());
       if (!std::isfinite(out.back()))
-        throw InputError(file_, toml_line(n), name, "expected a finite number, found " + describe(n));
+        throw InputError(file_, toml_line(n), name,
+                         "expected a finite number, found " + describe(n));
     } else if (const toml::array* a = n.as_array()) {
       for (std::size_t i = 0; i < a->size(); ++i) {
         auto v = (*a)[i].value<double>();  // integers are accepted where reals go
@@ -246,12 +247,13 @@ class TomlTable {
         out.push_back(*v);
       }
     } else {
-      throw InputError(file_, toml_line(n), name, "expected a list of numbers, found " + describe(n));
+      throw InputError(file_, toml_line(n), name,
+                       "expected a list of numbers, found " + describe(n));
     }
     if (count != 0 && out.size() != count)
-      throw InputError(file_, toml_line(n), name,
-                       "expected " + std::to_string(count) + " numbers, found " +
-                           std::to_string(out.size()));
+      throw InputError(
+          file_, toml_line(n), name,
+          "expected " + std::to_string(count) + " numbers, found " + std::to_string(out.size()));
     return out;
   }
 

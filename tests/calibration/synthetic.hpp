@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <random>
 
+#include "calibration/calibration_file.hpp"
 #include "calibration/load_case.hpp"
 #include "calibration/schedule.hpp"
 
@@ -59,6 +60,13 @@ inline LoadCases noisy_cases(LoadCases cases, std::mt19937_64& rng, double sigma
       c.readings(j) += sigma_v * n(rng);
     }
   return cases;
+}
+
+// The calibration file of the Table 5.2 schedule on the known balance with 0.02 lb of noise.
+inline CalibrationFile sample_calibration_file() {
+  std::mt19937_64 rng(1);
+  return make_calibration_file(noisy_cases(exact_cases(table_5_2(), known_C()), rng, 0.02),
+                               LoadUnits{"lb", "in"}, "synthetic");
 }
 
 }  // namespace tl::calibration::testing

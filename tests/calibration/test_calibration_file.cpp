@@ -20,14 +20,6 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-CalibrationFile sample() {
-  std::mt19937_64 rng(1);
-  return make_calibration_file(
-      testing::noisy_cases(testing::exact_cases(testing::table_5_2(), testing::known_C()), rng,
-                           0.02),
-      LoadUnits{"lb", "in"}, "synthetic");
-}
-
 fs::path temp_dir() {
   auto d = fs::temp_directory_path() /
            ("tl_calfile_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
@@ -46,6 +38,15 @@ std::string refusal(const std::string& text) {
   return "(accepted)";
 }
 
+// The text with the first significant digit after `key` changed, as a slip of the hand would.
+std::string with_a_digit_changed(std::string text, const std::string& key) {
+  const auto digit = text.find_first_of("123456789", text.find(key));
+  EXPECT_NE(digit, std::string::npos) << key;
+  if (digit == std::string::npos) return text;
+  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  return text;
+}
+
 // The checksum of the current format, recomputed to re-sign an edited payload like a careless
 // tool would.
 std::string sha256(const std::string& s) { return "sha256:" + sha256_hex(s); }
@@ -60,7 +61,7 @@ std::string fnv(const std::string& s) {
 }
 
 TEST(CalibrationFile, RoundTripKeepsCasesUnitsDateAndC) {
-  const auto f = sample();
+  const auto f = testing::sample_calibration_file();
   const auto dir = temp_dir();
   save_calibration(f, dir / "cal.json");
   const auto g = load_calibration(dir / "cal.json");
@@ -78,16 +79,13 @@ TEST(CalibrationFile, RoundTripKeepsCasesUnitsDateAndC) {
 }
 
 TEST(CalibrationFile, AChangedDigitIsRefusedAsCorrupted) {
-  std::string text = to_json_text(sample());
-  const auto pos = text.find("\"applied\"");
-  ASSERT_NE(pos, std::string::npos);
-  const auto digit = text.find_first_of("123456789", pos);
-  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  const std::string text =
+      with_a_digit_changed(to_json_text(testing::sample_calibration_file()), "\"applied\"");
   EXPECT_THAT(refusal(text), HasSubstr("cal.json: checksum: does not match the contents"));
 }
 
 TEST(CalibrationFile, AHandEditedCWithAFreshChecksumIsRefused) {
-  auto doc = to_json(sample());
+  auto doc = to_json(testing::sample_calibration_file());
   doc["payload"]["report"]["C"][2][3] = 5.5;
   doc["checksum"] = sha256(doc["payload"].dump());
   EXPECT_THAT(refusal(doc.dump()),
@@ -95,28 +93,28 @@ TEST(CalibrationFile, AHandEditedCWithAFreshChecksumIsRefused) {
 }
 
 TEST(CalibrationFile, TruncatedOrForeignFilesAreRefused) {
-  const std::string text = to_json_text(sample());
+  const std::string text = to_json_text(testing::sample_calibration_file());
   EXPECT_THAT(refusal(text.substr(0, text.size() / 2)), HasSubstr("not valid JSON"));
   EXPECT_THAT(refusal("{\"format\": \"something else\"}"),
               HasSubstr("not a TunnelLab calibration file"));
-  auto doc = to_json(sample());
+  auto doc = to_json(testing::sample_calibration_file());
   doc["version"] = 7;
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("version 7 is not supported"));
-  doc = to_json(sample());
+  doc = to_json(testing::sample_calibration_file());
   doc["payload"].erase("cases");
   doc["checksum"] = sha256(doc["payload"].dump());
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("payload.cases: is missing"));
-  doc = to_json(sample());
+  doc = to_json(testing::sample_calibration_file());
   doc["payload"]["cases"][3]["readings"] = "volts";
   doc["checksum"] = sha256(doc["payload"].dump());
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("cases[3].readings: has the wrong type"));
-  doc = to_json(sample());
+  doc = to_json(testing::sample_calibration_file());
   doc["version"] = "one";  // a type nlohmann would throw on: still a clear InputError
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("cal.json"));
 }
 
 TEST(CalibrationFile, IsWrittenAsVersion2WithASha256Checksum) {
-  const auto doc = to_json(sample());
+  const auto doc = to_json(testing::sample_calibration_file());
   EXPECT_EQ(doc["version"], 2);
   EXPECT_EQ(doc["checksum"], sha256(doc["payload"].dump()));
 }
@@ -130,16 +128,12 @@ TEST(CalibrationFile, AVersion1FileStillLoadsWithItsFnvChecksumChecked) {
   EXPECT_EQ(f.cases.size(), 9u);
   EXPECT_EQ(f.units.force, "lb");
   EXPECT_EQ(f.source, "table-5.2-5lb.csv");
-  std::string text = tl::read_file(kVersion1File);
-  const auto pos = text.find("\"readings\"");
-  ASSERT_NE(pos, std::string::npos);
-  const auto digit = text.find_first_of("123456789", pos);
-  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  const std::string text = with_a_digit_changed(tl::read_file(kVersion1File), "\"readings\"");
   EXPECT_THAT(refusal(text), HasSubstr("cal.json: checksum: does not match the contents"));
 }
 
 TEST(CalibrationFile, AVersion1DocumentIsCheckedByItsOwnSumOnly) {
-  auto doc = to_json(sample());
+  auto doc = to_json(testing::sample_calibration_file());
   doc["version"] = 1;
   doc["checksum"] = fnv(doc["payload"].dump());
   EXPECT_EQ(refusal(doc.dump()), "(accepted)");
@@ -148,7 +142,7 @@ TEST(CalibrationFile, AVersion1DocumentIsCheckedByItsOwnSumOnly) {
   EXPECT_THAT(refusal(doc.dump()),
               HasSubstr("report.C: does not follow from the stored cases (row 3)"));
   // FNV-1a is the old format's sum only: a version-2 file signed with it is refused.
-  doc = to_json(sample());
+  doc = to_json(testing::sample_calibration_file());
   doc["checksum"] = fnv(doc["payload"].dump());
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("cal.json: checksum: does not match the contents"));
   doc["version"] = 1;
@@ -158,14 +152,14 @@ TEST(CalibrationFile, AVersion1DocumentIsCheckedByItsOwnSumOnly) {
 
 TEST(CalibrationFile, SavingIntoAMissingFolderFailsAndLeavesNothing) {
   const auto dir = temp_dir();
-  EXPECT_THROW(save_calibration(sample(), dir / "no" / "cal.json"), InputError);
+  EXPECT_THROW(save_calibration(testing::sample_calibration_file(), dir / "no" / "cal.json"), InputError);
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
 TEST(CalibrationFile, SavingReplacesAnOlderFileWhole) {
   const auto dir = temp_dir();
   { std::ofstream(dir / "cal.json") << "old"; }
-  save_calibration(sample(), dir / "cal.json");
+  save_calibration(testing::sample_calibration_file(), dir / "cal.json");
   EXPECT_NO_THROW(load_calibration(dir / "cal.json"));
 }
 

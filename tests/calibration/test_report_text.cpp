@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 
 #include "calibration/report_text.hpp"
 #include "tests/calibration/synthetic.hpp"
@@ -15,14 +14,6 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
 
-CalibrationFile sample() {
-  std::mt19937_64 rng(1);
-  return make_calibration_file(
-      testing::noisy_cases(testing::exact_cases(testing::table_5_2(), testing::known_C()), rng,
-                           0.02),
-      LoadUnits{"lb", "in"}, "synthetic");
-}
-
 // The six rows of C between the heading and the condition number.
 std::string c_rows(const std::string& s) {
   const auto begin = s.find('\n') + 1;
@@ -32,7 +23,7 @@ std::string c_rows(const std::string& s) {
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 TEST(ReportText, TheSummaryAmongSessionLinesIsCRowsAndTheCondition) {
-  const std::string s = summary_text(sample());
+  const std::string s = summary_text(testing::sample_calibration_file());
   EXPECT_THAT(s, StartsWith("calibration matrix C (lb/V, lb·in/V):\n  Fx  "));
   EXPECT_THAT(s, HasSubstr(" % of max load\ncondition number of L: "));
   EXPECT_THAT(s, Not(HasSubstr("Leave-one-out")));
@@ -40,16 +31,19 @@ TEST(ReportText, TheSummaryAmongSessionLinesIsCRowsAndTheCondition) {
 }
 
 TEST(ReportText, TheStandaloneSummaryNamesTheCasesAndTheLeaveOneOutCheck) {
-  const std::string s = summary_text(sample(), {.standalone = true});
+  const std::string s = summary_text(testing::sample_calibration_file(), {.standalone = true});
   EXPECT_THAT(s, StartsWith("Calibration matrix C (lb/V, lb·in/V), 27 cases:\n"));
   EXPECT_THAT(s, HasSubstr("\nCondition number of L: "));
   EXPECT_THAT(s, HasSubstr("\nLeave-one-out rms, worst component: "));
-  EXPECT_EQ(c_rows(s), c_rows(summary_text(sample())));  // the command line's, to the letter
+  EXPECT_EQ(c_rows(s),
+            c_rows(summary_text(
+                testing::sample_calibration_file())));  // the command line's, to the letter
 }
 
 TEST(ReportText, TheFullReportHasEveryTableAndTheWorstCase) {
-  const std::string r = report_text(sample());
-  EXPECT_THAT(r, StartsWith("Calibration from synthetic: 27 cases, 21 degrees of freedom per row\n"));
+  const std::string r = report_text(testing::sample_calibration_file());
+  EXPECT_THAT(r,
+              StartsWith("Calibration from synthetic: 27 cases, 21 degrees of freedom per row\n"));
   for (const char* part : {"C (f = C·l; rows Fx..Fz in lb/V, Mx..Mz in lb·in/V):",
                            "Standard error of each c_ij", "    LOO rms   LOO %max", "Cross-talk",
                            "Load-cell share", "Condition number of L: ", "Worst case: '"})
