@@ -6,6 +6,7 @@
 
 #include "app/command.hpp"
 #include "app/progress_bar.hpp"
+#include "calibration/report_text.hpp"
 #include "common/number_format.hpp"
 #include "session/speed_text.hpp"
 #include "session/rig.hpp"
@@ -40,21 +41,6 @@ void print_point(const tl::session::PointReport& r, const tl::session::SpeedUnit
     line += r.label;
   }
   std::cout << line << std::endl;
-}
-
-// The calibration report after a calibration session: C with each row's residual.
-void print_calibration(const tl::calibration::CalibrationFile& file) {
-  using namespace tl;
-  const auto& r = file.report;
-  std::cout << "calibration matrix C (" << file.units.force << "/V, " << file.units.force << "·"
-            << file.units.length << "/V):\n";
-  for (int i = 0; i < 6; ++i) {
-    std::cout << "  " << kLoadNames[i];
-    for (int j = 0; j < 6; ++j) std::cout << "  " << session::format_fixed(r.C(i, j), 5);
-    std::cout << "   rms residual " << session::format_fixed(r.residual_rms_percent(i), 3)
-              << " % of max load\n";
-  }
-  std::cout << "condition number of L: " << session::format_fixed(r.condition, 1) << "\n";
 }
 
 // The operator at the terminal: news, the progress bar, the point lines (speeds in the script's
@@ -134,7 +120,7 @@ void run_record(const RecordOptions& o) {
   const session::SessionResult result =
       session::run_session(request, terminal.observer(), stop_signals.token(),
                            [&](const session::SessionStart& s) { terminal.started(s); });
-  if (result.calibration) print_calibration(*result.calibration);
+  if (result.calibration) std::cout << calibration::summary_text(*result.calibration);
   terminal.clear();
   std::cout << result.outcome.summary << std::endl;
   if (!result.outcome.complete) throw CLI::RuntimeError(3);

@@ -12,8 +12,4 @@ inline std::string format_speed(double mps, const SpeedUnit& unit) {
   return format_fixed(mps / unit.to_mps, 2) + " " + unit.name;
 }
 
-// The calibration report in app/cmd_record.cpp still writes session::format_fixed; this goes
-// when that report has its own formatter.
-using tl::format_fixed;
-
 }  // namespace tl::session
