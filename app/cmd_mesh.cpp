@@ -48,8 +48,8 @@ void run_mesh(const MeshOptions& o) {
     j["file"] = o.vehicle.file;
     j["units"] = "SI: m, m^2, m^3, rad";
     j["panels"] = s.panels;
-    j["panels_around"] = mesh.nt;
-    j["panels_along"] = mesh.nx;
+    j["panels_around"] = mesh.nt();
+    j["panels_along"] = mesh.nx();
     j["triangles"] = s.triangles;
     j["area"] = s.area;
     j["volume"] = s.volume;
@@ -75,7 +75,7 @@ void run_mesh(const MeshOptions& o) {
     return num(m3 / (u * u * u)) + " " + L + "^3" + (L == "m" ? "" : " (" + num(m3) + " m^3)");
   };
   std::cout << v.name << "  [" << o.vehicle.file << "]\n";
-  std::cout << "  panels        " << s.panels << " (" << mesh.nt << " around x " << mesh.nx
+  std::cout << "  panels        " << s.panels << " (" << mesh.nt() << " around x " << mesh.nx()
             << " along, " << s.triangles << " of them triangles at the poles)\n";
   std::cout << "  section       "
             << (v.section == Section::circular ? std::string("circular")

@@ -59,8 +59,8 @@ void run_predict(const PredictCli& o) {
     j["file"] = o.vehicle.file;
     j["units"] = "SI: m, s, kg, N, N*m; coefficients on S and L";
     j["panels"] = p.panels;
-    j["panels_around"] = mesh.nt;
-    j["panels_along"] = mesh.nx;
+    j["panels_around"] = mesh.nt();
+    j["panels_along"] = mesh.nx();
     j["gap_over_d"] = s.gap_over_d ? nlohmann::json(*s.gap_over_d) : nlohmann::json(nullptr);
     j["wall_height"] = s.wall_height ? nlohmann::json(*s.wall_height) : nlohmann::json(nullptr);
     j["pitch_deg"] = pitch_deg;
@@ -68,7 +68,7 @@ void run_predict(const PredictCli& o) {
     j["density"] = flow.density;
     j["frontal_area"] = options.reference.frontal_area;
     j["length"] = options.reference.length;
-    j["pivot"] = vec(mesh.pivot);
+    j["pivot"] = vec(mesh.pivot());
     j["Cs"] = c.cs;
     j["Cm"] = c.cm;
     j["Cx"] = c.cx;
@@ -93,7 +93,7 @@ void run_predict(const PredictCli& o) {
   }
 
   std::cout << v.name << "  [" << o.vehicle.file << "]  BIEM prediction\n";
-  std::cout << "  panels        " << p.panels << " (" << mesh.nt << " around x " << mesh.nx
+  std::cout << "  panels        " << p.panels << " (" << mesh.nt() << " around x " << mesh.nx()
             << " along)\n";
   if (s.wall_height) {
     std::cout << "  wall          h = " << num(*s.wall_height)

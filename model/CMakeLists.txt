@@ -2,6 +2,8 @@
 # geometry/ needs only common; io/ reads and writes geometry/; biem/ solves on a geometry/ mesh;
 # prediction/ runs biem/ for a vehicle at a gap and pitch.
 add_library(tl_model STATIC
+  geometry/flat_panel.cpp
+  geometry/mesh.cpp
   geometry/mesh_summary.cpp
   geometry/offsets.cpp
   geometry/panel_count.cpp

@@ -66,7 +66,7 @@ PredictedLoads Predictor::predict(double gap_over_d, double pitch) const {
   PredictedLoads out;
   out.gap_over_d = gap_over_d;
   out.pitch = pitch;
-  out.wall_height = *mesh.wall_height;
+  out.wall_height = *mesh.wall_height();
   out.coefficients = p.coefficients;
   const double q = 0.5 * flow.density * U * U;
   out.per_q << p.force / q, p.moment / q;

@@ -14,8 +14,11 @@ namespace tl::model {
 Eigen::MatrixXd generalized_normals(const Mesh& mesh);
 
 // m_ij = −ρ Σ_k φ_i,k n_j,k A_k, with φ_i the potential of unit motion i (∂φ_i/∂n = n_i,
-// normal into the fluid). Kg for translations, kg·m for couplings, kg·m² for rotations,
-// about mesh.pivot. Symmetrized: the discrete matrix is symmetric only to discretization error.
-Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& mode_potentials, double density);
+// normal into the fluid). `normals` is generalized_normals(mesh), computed once per solve for
+// the right-hand sides and passed on. Kg for translations, kg·m for couplings, kg·m² for
+// rotations, about mesh.pivot(). Symmetrized: the discrete matrix is symmetric only to
+// discretization error.
+Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& normals,
+                   const Eigen::MatrixXd& mode_potentials, double density);
 
 }  // namespace tl::model

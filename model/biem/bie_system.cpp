@@ -4,8 +4,7 @@
 
 #include <cmath>
 #include <numbers>
-
-#include "model/biem/images.hpp"
+#include <vector>
 
 namespace tl::model {
 namespace {
@@ -20,21 +19,11 @@ Influence influence_at(const Vector3d& p, const FlatPanel& panel, double far_rat
 
 }  // namespace
 
-std::vector<FlatPanel> flat_panels(const Mesh& mesh) {
-  std::vector<FlatPanel> out;
-  out.reserve(mesh.panels.size());
-  for (const Panel& p : mesh.panels) out.push_back(flat_panel(p));
-  return out;
-}
-
-BieSystem assemble(const Mesh& mesh, const Eigen::MatrixXd& sigma, const AssemblyOptions& options) {
+BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::MatrixXd& sigma,
+                   const AssemblyOptions& options) {
   const int n = mesh.size();
-  const std::vector<FlatPanel> panels = flat_panels(mesh);
-  std::vector<FlatPanel> images;
-  if (mesh.wall_height) {
-    images.reserve(n);
-    for (const FlatPanel& f : panels) images.push_back(mirror_panel(f, *mesh.wall_height));
-  }
+  const std::vector<FlatPanel>& panels = mesh.flat_panels();
+  const std::vector<FlatPanel>& mirrored = images.panels();
   const bool wall = !images.empty();
   const double far = options.far_field_ratio;
   const int m = static_cast<int>(sigma.cols());
@@ -45,14 +34,14 @@ BieSystem assemble(const Mesh& mesh, const Eigen::MatrixXd& sigma, const Assembl
   // Rows are independent: each thread owns whole rows (field points).
 #pragma omp parallel for schedule(dynamic, 16)
   for (int i = 0; i < n; ++i) {
-    const Vector3d& p = mesh.panels[i].centroid;
+    const Vector3d& p = mesh.panel(i).centroid;
     Eigen::RowVectorXd source_row(n);
     for (int j = 0; j < n; ++j) {
       Influence c = influence_at(p, panels[j], far);
       // The collocation point lies on its own panel: principal value of the dipole is 0.
       if (i == j) c.dipole = 0.0;
       if (wall) {
-        const Influence w = influence_at(p, images[j], far);
+        const Influence w = influence_at(p, mirrored[j], far);
         c.source += w.source;
         c.dipole += w.dipole;
       }
@@ -64,14 +53,14 @@ BieSystem assemble(const Mesh& mesh, const Eigen::MatrixXd& sigma, const Assembl
   return system;
 }
 
-double field_potential(const Mesh& mesh, const std::vector<FlatPanel>& panels,
-                       const Eigen::VectorXd& phi, const Eigen::VectorXd& sigma,
-                       const Vector3d& p) {
+double field_potential(const Mesh& mesh, const WallImages& images, const Eigen::VectorXd& phi,
+                       const Eigen::VectorXd& sigma, const Vector3d& p) {
+  const std::vector<FlatPanel>& panels = mesh.flat_panels();
   double sum = 0.0;
   for (int j = 0; j < mesh.size(); ++j) {
     Influence c = influence(p, panels[j]);
-    if (mesh.wall_height) {
-      const Influence w = influence(p, mirror_panel(panels[j], *mesh.wall_height));
+    if (!images.empty()) {
+      const Influence w = influence(p, images.panels()[j]);
       c.source += w.source;
       c.dipole += w.dipole;
     }
@@ -80,14 +69,14 @@ double field_potential(const Mesh& mesh, const std::vector<FlatPanel>& panels,
   return sum / (4.0 * std::numbers::pi);
 }
 
-Vector3d field_velocity(const Mesh& mesh, const std::vector<FlatPanel>& panels,
-                        const Eigen::VectorXd& phi, const Eigen::VectorXd& sigma,
-                        const Vector3d& p) {
+Vector3d field_velocity(const Mesh& mesh, const WallImages& images, const Eigen::VectorXd& phi,
+                        const Eigen::VectorXd& sigma, const Vector3d& p) {
+  const std::vector<FlatPanel>& panels = mesh.flat_panels();
   Vector3d sum = Vector3d::Zero();
   for (int j = 0; j < mesh.size(); ++j) {
     InfluenceGradient g = influence_gradient(p, panels[j]);
-    if (mesh.wall_height) {
-      const InfluenceGradient w = influence_gradient(p, mirror_panel(panels[j], *mesh.wall_height));
+    if (!images.empty()) {
+      const InfluenceGradient w = influence_gradient(p, images.panels()[j]);
       g.source += w.source;
       g.dipole += w.dipole;
     }

@@ -2,8 +2,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <vector>
 
+#include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
 #include "model/geometry/mesh.hpp"
 
@@ -24,20 +24,16 @@ struct AssemblyOptions {
   double far_field_ratio = 0.0;
 };
 
-// The flat panels of a mesh, in mesh order.
-std::vector<FlatPanel> flat_panels(const Mesh& mesh);
-
 // Assembles the matrix and one right-hand side per column of `sigma` (N x m normal velocities).
-// With mesh.wall_height set, every panel's wall image is included.
-BieSystem assemble(const Mesh& mesh, const Eigen::MatrixXd& sigma,
+// `images` are WallImages(mesh) of this same mesh: with a wall, every panel's image is included.
+BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::MatrixXd& sigma,
                    const AssemblyOptions& options = {});
 
 // The perturbation potential at a field point p in the fluid (4π φ(p) = Σ φ_j D_j(p) − Σ σ_j
 // S_j(p), images included), and its gradient: the perturbation velocity there.
-double field_potential(const Mesh& mesh, const std::vector<FlatPanel>& panels,
-                       const Eigen::VectorXd& phi, const Eigen::VectorXd& sigma,
-                       const Eigen::Vector3d& p);
-Eigen::Vector3d field_velocity(const Mesh& mesh, const std::vector<FlatPanel>& panels,
+double field_potential(const Mesh& mesh, const WallImages& images, const Eigen::VectorXd& phi,
+                       const Eigen::VectorXd& sigma, const Eigen::Vector3d& p);
+Eigen::Vector3d field_velocity(const Mesh& mesh, const WallImages& images,
                                const Eigen::VectorXd& phi, const Eigen::VectorXd& sigma,
                                const Eigen::Vector3d& p);
 

@@ -17,4 +17,10 @@ FlatPanel mirror_panel(const FlatPanel& panel, double wall_height) {
   return flat_panel(v, panel.count);
 }
 
+WallImages::WallImages(const Mesh& mesh) : wall_height_(mesh.wall_height()) {
+  if (!wall_height_) return;
+  panels_.reserve(mesh.flat_panels().size());
+  for (const FlatPanel& f : mesh.flat_panels()) panels_.push_back(mirror_panel(f, *wall_height_));
+}
+
 }  // namespace tl::model

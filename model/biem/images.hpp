@@ -1,9 +1,13 @@
-// The method of images for the tunnel wall (thesis §2.4): a body panel mirrored in z = -h.
+// The method of images for the tunnel wall (thesis §2.4): a body panel mirrored in z = -h, and a
+// mesh's images made once per wall height.
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
+#include <vector>
 
-#include "model/biem/influence.hpp"
+#include "model/geometry/flat_panel.hpp"
+#include "model/geometry/mesh.hpp"
 
 namespace tl::model {
 
@@ -16,5 +20,22 @@ Eigen::Vector3d mirror_point(const Eigen::Vector3d& p, double wall_height);
 // and its normal velocity there is zero: G(p, q) + G(p, q') is the Neumann Green function of
 // the half-space, and ∂/∂n_q of G(p, q') is the dipole along the mirrored normal at q'.
 FlatPanel mirror_panel(const FlatPanel& panel, double wall_height);
+
+// The images of every flat panel of a mesh in its wall, mirrored once and then shared by the
+// assembly and every field-point evaluation of the same solve. Immutable; empty when the mesh
+// has no wall.
+class WallImages {
+ public:
+  explicit WallImages(const Mesh& mesh);
+
+  bool empty() const { return panels_.empty(); }
+  const std::optional<double>& wall_height() const { return wall_height_; }
+  // panels()[j] is the image of mesh.flat_panels()[j].
+  const std::vector<FlatPanel>& panels() const { return panels_; }
+
+ private:
+  std::optional<double> wall_height_;
+  std::vector<FlatPanel> panels_;
+};
 
 }  // namespace tl::model

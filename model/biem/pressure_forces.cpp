@@ -12,12 +12,12 @@ PressureLoads pressure_loads(const Mesh& mesh, const std::vector<Eigen::Vector3d
   out.moment.setZero();
   const double q = 0.5 * density * speed * speed;
   for (int i = 0; i < n; ++i) {
-    const Panel& p = mesh.panels[i];
+    const Panel& p = mesh.panel(i);
     out.cp(i) = 1.0 - velocity[i].squaredNorm() / (speed * speed);
     // p − p∞ = ½ρU² Cp; the constant p∞ adds nothing over a closed surface.
     const Eigen::Vector3d df = -q * out.cp(i) * p.area * p.normal;
     out.force += df;
-    out.moment += (p.centroid - mesh.pivot).cross(df);
+    out.moment += (p.centroid - mesh.pivot()).cross(df);
   }
   return out;
 }

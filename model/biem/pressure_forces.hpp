@@ -12,7 +12,7 @@ namespace tl::model {
 struct PressureLoads {
   Eigen::VectorXd cp;      // per panel, 1 − |V|²/U²
   Eigen::Vector3d force;   // N: F = −Σ p n A, p = ½ ρ U² Cp
-  Eigen::Vector3d moment;  // N·m about mesh.pivot: M = −Σ p (r × n) A
+  Eigen::Vector3d moment;  // N·m about mesh.pivot(): M = −Σ p (r × n) A
 };
 
 PressureLoads pressure_loads(const Mesh& mesh, const std::vector<Eigen::Vector3d>& velocity,

@@ -14,7 +14,7 @@ std::vector<int> gradient_stencil(const Mesh& mesh, int k, int l) {
     const int idx = mesh.index(kk, ll);
     if (std::find(out.begin(), out.end(), idx) == out.end()) out.push_back(idx);
   };
-  const bool pole = (k == 0 || k == mesh.nx - 1);
+  const bool pole = (k == 0 || k == mesh.nx() - 1);
   if (!pole) {
     for (int kk = k - 1; kk <= k + 1; ++kk)
       for (int ll = l - 1; ll <= l + 1; ++ll) add(kk, ll);
@@ -23,10 +23,10 @@ std::vector<int> gradient_stencil(const Mesh& mesh, int k, int l) {
   // At a pole the ring's triangles surround the pole: take neighbours on both sides of it so
   // the fit straddles the pole instead of extrapolating across it.
   for (int ll = l - 2; ll <= l + 2; ++ll) add(k, ll);
-  const int across = l + mesh.nt / 2;
+  const int across = l + mesh.nt() / 2;
   for (int ll = across - 1; ll <= across + 1; ++ll) add(k, ll);
-  const int next = (k == 0) ? 1 : mesh.nx - 2;
-  if (next >= 0 && next < mesh.nx)
+  const int next = (k == 0) ? 1 : mesh.nx() - 2;
+  if (next >= 0 && next < mesh.nx())
     for (int ll = l - 1; ll <= l + 1; ++ll) add(next, ll);
   return out;
 }
@@ -38,8 +38,8 @@ SurfaceGradient surface_gradient(const Mesh& mesh, const Eigen::VectorXd& phi) {
   out.normal.assign(n, Vector3d::Zero());
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    const int k = i / mesh.nt, l = i % mesh.nt;
-    const Panel& me = mesh.panels[i];
+    const int k = i / mesh.nt(), l = i % mesh.nt();
+    const Panel& me = mesh.panel(i);
     const Vector3d nrm = me.normal;
     Vector3d t1 = me.t1 - me.t1.dot(nrm) * nrm;
     if (t1.norm() < 1e-12) t1 = nrm.unitOrthogonal();
@@ -51,7 +51,7 @@ SurfaceGradient surface_gradient(const Mesh& mesh, const Eigen::VectorXd& phi) {
     Eigen::MatrixXd a(m, 6);
     Eigen::MatrixXd b(m, 2);  // φ and the height above the panel's plane
     for (int r = 0; r < m; ++r) {
-      const Vector3d d = mesh.panels[st[r]].centroid - me.centroid;
+      const Vector3d d = mesh.panel(st[r]).centroid - me.centroid;
       const double x = d.dot(t1) / h, y = d.dot(t2) / h;
       a.row(r) << 1.0, x, y, x * x, x * y, y * y;
       b(r, 0) = phi(st[r]);

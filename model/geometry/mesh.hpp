@@ -1,40 +1,55 @@
 // A panel mesh of a body of revolution (or elliptic sections) placed in the tunnel, ready for the
-// BIEM engine.
+// BIEM engine: immutable once built, its per-panel derived data computed once.
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
 #include <optional>
 #include <vector>
 
-namespace tl::model {
+#include "model/geometry/flat_panel.hpp"
+#include "model/geometry/panel_frame.hpp"
 
-// One flat panel (Appendix F, CENTER). Corners are ordered so that
-// (c[2]-c[0]) x (c[3]-c[1]) points out of the body into the fluid. At the poles a panel is a
-// triangle: two of its corners coincide (the thesis collapses the pole edge).
-struct Panel {
-  std::array<Eigen::Vector3d, 4> corners;  // as meshed (not yet projected)
-  Eigen::Vector3d centroid;                // area centroid of the projected panel
-  Eigen::Vector3d normal;                  // unit, outward (into the fluid)
-  Eigen::Vector3d t1;                      // unit, in the panel plane, along corner 0 -> 2
-  Eigen::Vector3d t2;                      // normal x t1
-  double area = 0.0;                       // of the projected (flat) panel
-  bool triangle = false;                   // two corners coincide
-};
+namespace tl::model {
 
 // The panels of one body, in tunnel axes (SI, metres): x along the unpitched body axis from
 // bow to stern, y to starboard, z up from the wall; the wall, when there is one, is the plane
 // z = -wall_height. Panels are stored ring by ring: index(k, l) with k = 0..nx-1 along the body
 // (k = 0 at the bow) and l = 0..nt-1 around it; rings k = 0 and k = nx-1 are triangles.
-struct Mesh {
-  int nt = 0;
-  int nx = 0;
-  std::vector<Panel> panels;
-  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();  // moments are taken about it
-  std::optional<double> wall_height;                // h: the wall is at z = -h; none = unbounded
+//
+// Built by panelize() (or, for tests and other meshers, from panels made elsewhere) and never
+// changed afterwards, so that what is derived from the panels — the kernels' flat panels — is
+// computed once here and shared by every consumer. A consumer that needs more per-panel data
+// adds it here, not in its own loop.
+class Mesh {
+ public:
+  Mesh() = default;  // no panels: what predict() refuses
 
-  int size() const { return static_cast<int>(panels.size()); }
-  int index(int k, int l) const { return k * nt + ((l % nt) + nt) % nt; }
+  // The panels as given, ring by ring (nt around, nx along), not checked here: predict()
+  // refuses a mesh whose layout or geometry is unusable, with a message for the user.
+  Mesh(int nt, int nx, std::vector<Panel> panels, const Eigen::Vector3d& pivot,
+       std::optional<double> wall_height);
+
+  int nt() const { return nt_; }
+  int nx() const { return nx_; }
+  int size() const { return static_cast<int>(panels_.size()); }
+  int index(int k, int l) const { return k * nt_ + ((l % nt_) + nt_) % nt_; }
+
+  const std::vector<Panel>& panels() const { return panels_; }
+  const Panel& panel(int i) const { return panels_[static_cast<std::size_t>(i)]; }
+  // flat_panels()[i] is flat_panel(panel(i)).
+  const std::vector<FlatPanel>& flat_panels() const { return flat_panels_; }
+
+  const Eigen::Vector3d& pivot() const { return pivot_; }  // moments are taken about it
+  // h: the wall is at z = -h; none = unbounded.
+  const std::optional<double>& wall_height() const { return wall_height_; }
+
+ private:
+  int nt_ = 0;
+  int nx_ = 0;
+  std::vector<Panel> panels_;
+  std::vector<FlatPanel> flat_panels_;
+  Eigen::Vector3d pivot_ = Eigen::Vector3d::Zero();
+  std::optional<double> wall_height_;
 };
 
 }  // namespace tl::model

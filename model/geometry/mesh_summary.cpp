@@ -18,7 +18,7 @@ MeshSummary summarize(const Vehicle& vehicle, const Profile& profile, const Mesh
   // multiplies a short lever.
   const Eigen::Vector3d mid(0.5 * (profile.x_begin() + profile.x_end()), 0.0, 0.0);
   const Eigen::Vector3d o = pitched(mid, vehicle.pivot, vehicle.placement.pitch);
-  for (const Panel& p : mesh.panels) {
+  for (const Panel& p : mesh.panels()) {
     s.area += p.area;
     s.volume += (p.centroid - o).dot(p.normal) * p.area / 3.0;
     s.sum_normal_area += p.normal * p.area;
@@ -26,15 +26,15 @@ MeshSummary summarize(const Vehicle& vehicle, const Profile& profile, const Mesh
     s.max_panel_area = std::max(s.max_panel_area, p.area);
     if (p.triangle) ++s.triangles;
   }
-  if (mesh.panels.empty()) s.min_panel_area = 0.0;
+  if (mesh.panels().empty()) s.min_panel_area = 0.0;
   s.exact_volume = profile.volume();
   s.frontal_area = profile.frontal_area();
   s.length = profile.length();
   s.max_diameter = profile.max_diameter();
   s.pitch = vehicle.placement.pitch;
-  s.wall_height = mesh.wall_height;
-  if (mesh.wall_height) {
-    s.min_gap = *mesh.wall_height + lowest_point(profile, vehicle.pivot, s.pitch).z;
+  s.wall_height = mesh.wall_height();
+  if (mesh.wall_height()) {
+    s.min_gap = *mesh.wall_height() + lowest_point(profile, vehicle.pivot, s.pitch).z;
     s.gap_over_d = *s.min_gap / s.max_diameter;
   }
   return s;

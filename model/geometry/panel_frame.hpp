@@ -1,13 +1,24 @@
-// One flat panel from its four corners (Appendix F, CENTER): normal, projection, centroid, frame.
+// One flat panel (Appendix F, CENTER) and how it is built from its four corners.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
 
-#include "model/geometry/mesh.hpp"
-
 namespace tl::model {
+
+// Corners are ordered so that (c[2]-c[0]) x (c[3]-c[1]) points out of the body into the fluid.
+// At the poles a panel is a triangle: two of its corners coincide (the thesis collapses the
+// pole edge).
+struct Panel {
+  std::array<Eigen::Vector3d, 4> corners;  // as meshed (not yet projected)
+  Eigen::Vector3d centroid;                // area centroid of the projected panel
+  Eigen::Vector3d normal;                  // unit, outward (into the fluid)
+  Eigen::Vector3d t1;                      // unit, in the panel plane, along corner 0 -> 2
+  Eigen::Vector3d t2;                      // normal x t1
+  double area = 0.0;                       // of the projected (flat) panel
+  bool triangle = false;                   // two corners coincide
+};
 
 // Builds a Panel from corners ordered so that (c2 - c0) x (c3 - c1) points out of the body.
 // As in CENTER: the normal is that of the diagonals; the corners are projected onto the plane

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "common/error.hpp"
 #include "common/short_number.hpp"
@@ -154,11 +156,7 @@ Mesh panelize(const Vehicle& vehicle) { return panelize(vehicle, Profile(vehicle
 Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   validate(vehicle);
   const int nt = vehicle.nt, nx = vehicle.nx;
-  Mesh mesh;
-  mesh.nt = nt;
-  mesh.nx = nx;
-  mesh.pivot = vehicle.pivot;
-  mesh.wall_height = resolve_wall_height(vehicle, profile);
+  const std::optional<double> wall_height = resolve_wall_height(vehicle, profile);
 
   const std::vector<double> xs = cosine_stations(profile.x_begin(), profile.x_end(), nx);
   const std::vector<double> phi = section_angles(profile.axis_ratio(), nt);
@@ -180,13 +178,14 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   // Corner order (k,l) (k+1,l) (k+1,l+1) (k,l+1): with phi growing from +z towards +y,
   // (c2 - c0) x (c3 - c1) ~ 2 dx dphi (e_x x e_phi) = outward. At the bow corners 0 and 3
   // coincide, at the stern corners 1 and 2: the pole panels are triangles.
-  mesh.panels.reserve(static_cast<std::size_t>(nt) * nx);
+  std::vector<Panel> panels;
+  panels.reserve(static_cast<std::size_t>(nt) * nx);
   for (int k = 0; k < nx; ++k) {
     for (int l = 0; l < nt; ++l) {
-      mesh.panels.push_back(make_panel({at(k, l), at(k + 1, l), at(k + 1, l + 1), at(k, l + 1)}));
+      panels.push_back(make_panel({at(k, l), at(k + 1, l), at(k + 1, l + 1), at(k, l + 1)}));
     }
   }
-  return mesh;
+  return Mesh(nt, nx, std::move(panels), pivot, wall_height);
 }
 
 }  // namespace tl::model

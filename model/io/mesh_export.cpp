@@ -33,14 +33,14 @@ std::string clean_title(std::string t) {
 void write_vtk(const Mesh& mesh, const std::string& path, const std::string& title, double scale,
                const std::vector<CellScalars>& cells) {
   for (const CellScalars& c : cells) {
-    if (c.values.size() != mesh.panels.size())
+    if (c.values.size() != mesh.panels().size())
       throw InputError(path, 0, c.name, "needs one value per panel");
   }
   std::ostringstream out;
   out << "# vtk DataFile Version 3.0\n" << clean_title(title) << "\nASCII\nDATASET POLYDATA\n";
   const int n = mesh.size();
   out << "POINTS " << 4 * n << " double\n";
-  for (const Panel& p : mesh.panels) {
+  for (const Panel& p : mesh.panels()) {
     for (const auto& c : p.corners) {
       out << fmt(c.x() * scale) << ' ' << fmt(c.y() * scale) << ' ' << fmt(c.z() * scale) << '\n';
     }
@@ -48,10 +48,10 @@ void write_vtk(const Mesh& mesh, const std::string& path, const std::string& tit
   // A triangle panel is written as a triangle: ParaView then shades it without a zero-length
   // edge. Its coincident corner pair is dropped.
   long size = 0;
-  for (const Panel& p : mesh.panels) size += p.triangle ? 4 : 5;
+  for (const Panel& p : mesh.panels()) size += p.triangle ? 4 : 5;
   out << "POLYGONS " << n << ' ' << size << '\n';
   for (int i = 0; i < n; ++i) {
-    const Panel& p = mesh.panels[i];
+    const Panel& p = mesh.panel(i);
     if (!p.triangle) {
       out << "4 " << 4 * i << ' ' << 4 * i + 1 << ' ' << 4 * i + 2 << ' ' << 4 * i + 3 << '\n';
       continue;
@@ -64,11 +64,11 @@ void write_vtk(const Mesh& mesh, const std::string& path, const std::string& tit
     out << '\n';
   }
   out << "CELL_DATA " << n << "\nNORMALS normal double\n";
-  for (const Panel& p : mesh.panels) {
+  for (const Panel& p : mesh.panels()) {
     out << fmt(p.normal.x()) << ' ' << fmt(p.normal.y()) << ' ' << fmt(p.normal.z()) << '\n';
   }
   out << "SCALARS area double 1\nLOOKUP_TABLE default\n";
-  for (const Panel& p : mesh.panels) out << fmt(p.area * scale * scale) << '\n';
+  for (const Panel& p : mesh.panels()) out << fmt(p.area * scale * scale) << '\n';
   for (const CellScalars& c : cells) {
     out << "SCALARS " << c.name << " double 1\nLOOKUP_TABLE default\n";
     for (double v : c.values) out << fmt(v) << '\n';
@@ -83,7 +83,7 @@ void write_tecplot(const Mesh& mesh, const std::string& path, const std::string&
   out << "TITLE=\"" << clean_title(title) << "\"\n";
   out << "VARIABLES = X, Y, Z\n";
   out << "ZONE T=\"body\", N=" << 4 * n << ", E=" << n << ", F=FEPOINT, ET=QUADRILATERAL\n";
-  for (const Panel& p : mesh.panels) {
+  for (const Panel& p : mesh.panels()) {
     for (const auto& c : p.corners) {
       out << ' ' << fmt(c.x() * scale) << ' ' << fmt(c.y() * scale) << ' ' << fmt(c.z() * scale)
           << '\n';

@@ -37,7 +37,7 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
   if (!flow.velocity.allFinite() || !(flow.velocity.norm() > 0.0) ||
       !std::isfinite(flow.velocity.norm()))
     throw InputError("", 0, "velocity", "the onset speed must be a positive finite number");
-  if (mesh.wall_height && flow.velocity.z() != 0.0)
+  if (mesh.wall_height() && flow.velocity.z() != 0.0)
     throw InputError("", 0, "velocity",
                      "the onset flow must be parallel to the wall (no z component) when there is "
                      "a wall: the wall images hold only for such a stream");
@@ -47,15 +47,15 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
     throw InputError("", 0, "frontal_area", "the reference area S must be positive");
   if (!positive_finite(options.reference.length))
     throw InputError("", 0, "length", "the reference length L must be positive");
-  if (mesh.nt < 3 || mesh.nx < 2 || mesh.size() != mesh.nt * mesh.nx)
+  if (mesh.nt() < 3 || mesh.nx() < 2 || mesh.size() != mesh.nt() * mesh.nx())
     throw InputError("", 0, "panels",
                      "the mesh needs at least 3 panels around and 2 along, stored ring by ring "
                      "(got nt = " +
-                         std::to_string(mesh.nt) + ", nx = " + std::to_string(mesh.nx) + ", " +
+                         std::to_string(mesh.nt()) + ", nx = " + std::to_string(mesh.nx()) + ", " +
                          std::to_string(mesh.size()) + " panels)");
-  if (!mesh.pivot.allFinite()) throw InputError("", 0, "pivot", "the pivot is not finite");
+  if (!mesh.pivot().allFinite()) throw InputError("", 0, "pivot", "the pivot is not finite");
   for (int i = 0; i < mesh.size(); ++i) {
-    const Panel& p = mesh.panels[i];
+    const Panel& p = mesh.panel(i);
     bool finite = p.centroid.allFinite() && p.normal.allFinite() && std::isfinite(p.area);
     for (const auto& c : p.corners) finite = finite && c.allFinite();
     if (!finite || !(p.area > 0.0))
@@ -73,13 +73,13 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
                      std::to_string(mesh.size()) + " panels need about " + gigabytes(need) +
                          " for the dense influence matrices; " + limit.what + ": use fewer panels");
   }
-  if (mesh.wall_height) {
-    if (!std::isfinite(*mesh.wall_height))
+  if (mesh.wall_height()) {
+    if (!std::isfinite(*mesh.wall_height()))
       throw InputError("", 0, "height", "the wall height is not finite");
     const double gap = *mesh_wall_gap(mesh);
     if (!(gap > 0.0)) {
       std::ostringstream s;
-      s << "the body reaches or crosses the wall z = -" << *mesh.wall_height << " m (smallest gap "
+      s << "the body reaches or crosses the wall z = -" << *mesh.wall_height() << " m (smallest gap "
         << gap << " m); move the wall further away";
       throw InputError("", 0, "height", s.str());
     }
@@ -118,11 +118,11 @@ MemoryLimit available_memory() {
 }
 
 std::optional<double> mesh_wall_gap(const Mesh& mesh) {
-  if (!mesh.wall_height) return std::nullopt;
+  if (!mesh.wall_height()) return std::nullopt;
   double low = std::numeric_limits<double>::infinity();
-  for (const Panel& p : mesh.panels)
+  for (const Panel& p : mesh.panels())
     for (const auto& c : p.corners) low = std::min(low, c.z());
-  return low + *mesh.wall_height;
+  return low + *mesh.wall_height();
 }
 
 Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {
@@ -135,9 +135,10 @@ Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& opt
   auto t0 = Clock::now();
   const int columns = options.added_mass ? 7 : 1;
   Eigen::MatrixXd sigma(n, columns);
-  for (int i = 0; i < n; ++i) sigma(i, 0) = -flow.velocity.dot(mesh.panels[i].normal);
-  if (options.added_mass) sigma.rightCols(6) = generalized_normals(mesh);
-  const BieSystem system = assemble(mesh, sigma, options.assembly);
+  for (int i = 0; i < n; ++i) sigma(i, 0) = -flow.velocity.dot(mesh.panel(i).normal);
+  const Eigen::MatrixXd modes = options.added_mass ? generalized_normals(mesh) : Eigen::MatrixXd();
+  if (options.added_mass) sigma.rightCols(6) = modes;
+  const BieSystem system = assemble(mesh, WallImages(mesh), sigma, options.assembly);
   out.timing.assemble = seconds_since(t0);
 
   t0 = Clock::now();
@@ -158,7 +159,8 @@ Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& opt
   out.force = loads.force;
   out.moment = loads.moment;
   out.coefficients = coefficients(out.force, out.moment, speed, flow.density, options.reference);
-  if (options.added_mass) out.added_mass = added_mass(mesh, solved.x.rightCols(6), flow.density);
+  if (options.added_mass)
+    out.added_mass = added_mass(mesh, modes, solved.x.rightCols(6), flow.density);
   require_finite(out.phi.allFinite() && out.speed.allFinite(), "surface solution");
   require_finite(out.force.allFinite() && out.moment.allFinite(), "force or moment");
   require_finite(out.added_mass.allFinite(), "added-mass matrix");

@@ -45,9 +45,9 @@ struct Prediction {
   Eigen::VectorXd speed;                             // |V| per panel, m/s
   Eigen::VectorXd cp;                                // per panel
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, tunnel axes
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N·m about mesh.pivot
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N·m about mesh.pivot()
   Coefficients coefficients;
-  Matrix6 added_mass = Matrix6::Zero();  // SI, about mesh.pivot (zero when not asked)
+  Matrix6 added_mass = Matrix6::Zero();  // SI, about mesh.pivot() (zero when not asked)
   double residual = 0.0;                 // relative residual of the solve
   double rcond = 0.0;                    // reciprocal condition estimate (0 when unknown)
   Timing timing;

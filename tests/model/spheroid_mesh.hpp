@@ -5,13 +5,15 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "model/geometry/mesh.hpp"
 
 namespace tl::model::testing {
 
 // A prolate spheroid with semi-axes (a along x, b around), centre `centre`, in the layout of
-// model/mesh.hpp: ring k spans the parametric angles β_k..β_{k+1} (β = π k/nx, cosine spacing
+// model/geometry/mesh.hpp: ring k spans the parametric angles β_k..β_{k+1} (β = π k/nx, cosine spacing
 // in x, so spacing is non-uniform along the body), corners on the exact surface, pole rings
 // triangles. Optionally pitched by `pitch` radians about +y through `pivot` (bow up for > 0).
 // Normals, centroids and areas follow Appendix F (CENTER): the normal from the diagonals, the
@@ -32,15 +34,10 @@ inline Mesh spheroid_mesh(double a, double b, int nt, int nx,
         centre + Vector3d(-a * std::cos(beta), r * std::cos(theta), r * std::sin(theta));
     return pivot + rot * (p - pivot);
   };
-  Mesh mesh;
-  mesh.nt = nt;
-  mesh.nx = nx;
-  mesh.pivot = pivot;
-  mesh.wall_height = wall_height;
-  mesh.panels.resize(static_cast<size_t>(nt) * nx);
+  std::vector<Panel> panels(static_cast<size_t>(nt) * nx);
   for (int k = 0; k < nx; ++k) {
     for (int l = 0; l < nt; ++l) {
-      Panel& p = mesh.panels[mesh.index(k, l)];
+      Panel& p = panels[static_cast<size_t>(k) * nt + l];  // ring by ring, as Mesh::index
       p.corners = {surface(k, l), surface(k, l + 1), surface(k + 1, l + 1), surface(k + 1, l)};
       p.triangle = (k == 0 || k == nx - 1);
       const Vector3d d1 = p.corners[2] - p.corners[0];
@@ -61,7 +58,7 @@ inline Mesh spheroid_mesh(double a, double b, int nt, int nx,
       p.t2 = p.normal.cross(p.t1);
     }
   }
-  return mesh;
+  return Mesh(nt, nx, std::move(panels), pivot, wall_height);
 }
 
 inline Mesh sphere_mesh(double radius, int nt, int nx,
@@ -95,7 +92,7 @@ inline double spheroid_axial_speed_error(double a, double b, const Mesh& mesh,
                                          const Eigen::VectorXd& speed, double k1) {
   double worst = 0;
   for (int i = 0; i < mesh.size(); ++i) {
-    const Eigen::Vector3d c = mesh.panels[i].centroid;
+    const Eigen::Vector3d c = mesh.panel(i).centroid;
     const double s =
         1.0 / std::sqrt(std::pow(c.x() / a, 2) + (c.y() * c.y() + c.z() * c.z()) / (b * b));
     const Eigen::Vector3d q = s * c;

@@ -54,7 +54,7 @@ TEST(ConvergenceHeavy, SphereSurfaceSpeedAndSurgeAddedMassAreSecondOrder) {
     const Prediction p = predict(mesh, Flow{}, reference(kPi * a * a, 2 * a));
     speed[i] = 0;
     for (int j = 0; j < mesh.size(); ++j) {
-      const double c = mesh.panels[j].centroid.normalized().x();
+      const double c = mesh.panel(j).centroid.normalized().x();
       speed[i] = std::max(speed[i], std::abs(p.speed(j) - 1.5 * std::sqrt(1 - c * c)));
     }
     surge[i] = std::abs(p.added_mass(0, 0) / half_displaced - 1.0);

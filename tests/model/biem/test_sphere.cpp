@@ -30,7 +30,7 @@ PredictOptions sphere_options(double a) {
 SphereErrors sphere_errors(const Mesh& mesh, const Prediction& p, double a, double u) {
   SphereErrors e{0, 0, 0};
   for (int i = 0; i < mesh.size(); ++i) {
-    const Vector3d c = mesh.panels[i].centroid.normalized();  // the radial surface point
+    const Vector3d c = mesh.panel(i).centroid.normalized();  // the radial surface point
     const double cos_t = c.x();
     const double sin_t = std::sqrt(std::max(0.0, 1.0 - cos_t * cos_t));
     e.phi = std::max(e.phi, std::abs(p.phi(i) - 0.5 * u * a * cos_t) / (u * a));
@@ -105,7 +105,7 @@ TEST(Sphere, FieldPotentialAndVelocityOffTheBodyMatchTheDoublet) {
   const double a = 0.5;
   const Mesh mesh = sphere_mesh(a, 24, 24);
   const Prediction p = predict(mesh, Flow{}, sphere_options(a));
-  const auto panels = flat_panels(mesh);
+  const WallImages images(mesh);
   for (const Vector3d& x :
        {Vector3d(0.9, 0.3, 0.2), Vector3d(-0.4, 0.0, 0.7), Vector3d(0.1, -1.5, 0.4)}) {
     const double r = x.norm();
@@ -113,9 +113,9 @@ TEST(Sphere, FieldPotentialAndVelocityOffTheBodyMatchTheDoublet) {
     const Vector3d v_exact =
         a * a * a / 2.0 * (Vector3d::UnitX() / (r * r * r) - 3.0 * x.x() * x / std::pow(r, 5));
     // 2 % of the local value: the surface solution's discretization error at 576 panels.
-    EXPECT_NEAR(field_potential(mesh, panels, p.phi, p.sigma, x), exact,
+    EXPECT_NEAR(field_potential(mesh, images, p.phi, p.sigma, x), exact,
                 0.02 * std::abs(exact) + 1e-4);
-    EXPECT_LT((field_velocity(mesh, panels, p.phi, p.sigma, x) - v_exact).norm(),
+    EXPECT_LT((field_velocity(mesh, images, p.phi, p.sigma, x) - v_exact).norm(),
               0.02 * v_exact.norm() + 1e-4);
   }
 }

@@ -31,7 +31,7 @@ Errors gradient_errors(double a, double b, int nt, int nx) {
   Eigen::VectorXd phi(mesh.size());
   std::vector<Vector3d> surface(mesh.size()), normal(mesh.size());
   for (int i = 0; i < mesh.size(); ++i) {
-    const Vector3d c = mesh.panels[i].centroid;
+    const Vector3d c = mesh.panel(i).centroid;
     const double s =
         1.0 / std::sqrt(std::pow(c.x() / a, 2) + (c.y() * c.y() + c.z() * c.z()) / (b * b));
     surface[i] = s * c;

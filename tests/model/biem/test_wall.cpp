@@ -41,10 +41,10 @@ TEST(Wall, NormalVelocityOnTheWallPlaneIsZeroWhereverProbed) {
   const double h = 0.7;
   const Mesh mesh = sphere_mesh(kA, 16, 16, h);
   const Prediction p = predict(mesh, Flow{}, sphere_options());
-  const auto panels = flat_panels(mesh);
+  const WallImages images(mesh);
   for (const Vector3d& w : {Vector3d(0, 0, -h), Vector3d(0.3, -0.2, -h), Vector3d(-1.1, 0.6, -h),
                             Vector3d(2.5, 1.0, -h), Vector3d(0.05, 0.0, -h)}) {
-    const Vector3d v = field_velocity(mesh, panels, p.phi, p.sigma, w);
+    const Vector3d v = field_velocity(mesh, images, p.phi, p.sigma, w);
     // The perturbation is O(0.1 U) at these points; the image pair cancels ∂φ/∂z exactly, so
     // only rounding remains. A wrongly signed or wrongly oriented image leaves O(v) there.
     EXPECT_LT(std::abs(v.z()), 1e-10 * (v.norm() + 1.0)) << "at " << w.transpose();

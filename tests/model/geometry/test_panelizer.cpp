@@ -307,7 +307,7 @@ TEST(Panelizer, NormalsPointOutOfTheBodyEverywhereIncludingPolesAndPitch) {
     double area = 0, signed_volume = 0;
     int triangles = 0;
     for (int i = 0; i < m.size(); ++i) {
-      const Panel& p = m.panels[i];
+      const Panel& p = m.panel(i);
       Eigen::Vector3d c, nrm;
       unpitch(p, v, c, nrm);
       // Outward: the normal has a positive component along the radius from the axis, at
@@ -323,12 +323,12 @@ TEST(Panelizer, NormalsPointOutOfTheBodyEverywhereIncludingPolesAndPitch) {
     }
     EXPECT_EQ(triangles, 2 * v.nt);
     for (int l = 0; l < v.nt; ++l) {
-      EXPECT_TRUE(m.panels[m.index(0, l)].triangle);
-      EXPECT_TRUE(m.panels[m.index(v.nx - 1, l)].triangle);
+      EXPECT_TRUE(m.panel(m.index(0, l)).triangle);
+      EXPECT_TRUE(m.panel(m.index(v.nx - 1, l)).triangle);
       // The bow ring faces forward (-x of the body), the stern ring aft.
       Eigen::Vector3d c, nb, ns;
-      unpitch(m.panels[m.index(0, l)], v, c, nb);
-      unpitch(m.panels[m.index(v.nx - 1, l)], v, c, ns);
+      unpitch(m.panel(m.index(0, l)), v, c, nb);
+      unpitch(m.panel(m.index(v.nx - 1, l)), v, c, ns);
       EXPECT_LT(nb.x(), 0.0);
       EXPECT_GT(ns.x(), 0.0);
     }
@@ -341,13 +341,13 @@ TEST(Panelizer, NormalsPointOutOfTheBodyEverywhereIncludingPolesAndPitch) {
 TEST(Panelizer, RingOrderStartsAtTheBowAndRunsAroundFromTheTop) {
   const Vehicle v = spheroid(6, 1, 8, 10);
   const Mesh m = panelize(v);
-  EXPECT_EQ(m.nt, 8);
-  EXPECT_EQ(m.nx, 10);
-  for (int k = 0; k + 1 < m.nx; ++k) {
-    EXPECT_LT(m.panels[m.index(k, 0)].centroid.x(), m.panels[m.index(k + 1, 0)].centroid.x());
+  EXPECT_EQ(m.nt(), 8);
+  EXPECT_EQ(m.nx(), 10);
+  for (int k = 0; k + 1 < m.nx(); ++k) {
+    EXPECT_LT(m.panel(m.index(k, 0)).centroid.x(), m.panel(m.index(k + 1, 0)).centroid.x());
   }
   // l = 0 is the panel from the top (+z) towards starboard (+y).
-  const Panel& p = m.panels[m.index(4, 0)];
+  const Panel& p = m.panel(m.index(4, 0));
   EXPECT_GT(p.centroid.z(), 0.0);
   EXPECT_GT(p.centroid.y(), 0.0);
   EXPECT_EQ(m.index(3, -1), m.index(3, 7));  // wraps around
@@ -361,24 +361,24 @@ TEST(Panelizer, EllipticSectionsHaveEqualSizePanelsAround) {
   v.axis_ratio = 0.5;
   const Mesh m = panelize(v);
   int rings_checked = 0;
-  for (int k = 1; k + 1 < m.nx; ++k) {
-    const auto& c0 = m.panels[m.index(k, 0)].corners;
+  for (int k = 1; k + 1 < m.nx(); ++k) {
+    const auto& c0 = m.panel(m.index(k, 0)).corners;
     if (c0[0].x() < 0.6 || c0[1].x() > 7.4) continue;  // parallel part only (caps are 0.5 long)
     ++rings_checked;
     double lo = 1e300, hi = 0;
-    for (int l = 0; l < m.nt; ++l) {
-      lo = std::min(lo, m.panels[m.index(k, l)].area);
-      hi = std::max(hi, m.panels[m.index(k, l)].area);
+    for (int l = 0; l < m.nt(); ++l) {
+      lo = std::min(lo, m.panel(m.index(k, l)).area);
+      hi = std::max(hi, m.panel(m.index(k, l)).area);
     }
     EXPECT_LT((hi - lo) / hi, 1e-9) << "ring " << k;
   }
   EXPECT_GT(rings_checked, 10);
   // Every ring (caps too): equal widths around.
-  for (int k = 1; k + 1 < m.nx; ++k) {
+  for (int k = 1; k + 1 < m.nx(); ++k) {
     const double w0 =
-        (m.panels[m.index(k, 0)].corners[3] - m.panels[m.index(k, 0)].corners[0]).norm();
-    for (int l = 1; l < m.nt; ++l) {
-      const auto& c = m.panels[m.index(k, l)].corners;
+        (m.panel(m.index(k, 0)).corners[3] - m.panel(m.index(k, 0)).corners[0]).norm();
+    for (int l = 1; l < m.nt(); ++l) {
+      const auto& c = m.panel(m.index(k, l)).corners;
       EXPECT_NEAR((c[3] - c[0]).norm(), w0, 1e-9 * w0) << k << " " << l;
     }
   }
@@ -406,12 +406,12 @@ TEST(Panelizer, PositivePitchTurnsTheBowAwayFromTheWallAboutThePivot) {
   const MeshSummary flat = summary_of(v);
   v.placement.pitch = 10 * kPi / 180;
   const Mesh m = panelize(v);
-  const Eigen::Vector3d bow = m.panels[m.index(0, 0)].corners[0];
-  const Eigen::Vector3d stern = m.panels[m.index(v.nx - 1, 0)].corners[1];
+  const Eigen::Vector3d bow = m.panel(m.index(0, 0)).corners[0];
+  const Eigen::Vector3d stern = m.panel(m.index(v.nx - 1, 0)).corners[1];
   EXPECT_NEAR(bow.z(), 3 * std::sin(10 * kPi / 180), 1e-12);  // up, away from the wall
   EXPECT_NEAR(stern.z(), -3 * std::sin(10 * kPi / 180), 1e-12);
   EXPECT_NEAR(bow.x(), 3 - 3 * std::cos(10 * kPi / 180), 1e-12);
-  EXPECT_EQ(m.pivot, v.pivot);
+  EXPECT_EQ(m.pivot(), v.pivot);
   // A rigid rotation keeps area and volume.
   const MeshSummary s = summary_of(v);
   EXPECT_NEAR(s.area, flat.area, 1e-12 * flat.area);
@@ -435,7 +435,7 @@ TEST(Panelizer, SmallestGapOfAPitchedSpheroidIsTheExactSupportDistance) {
   EXPECT_NEAR(*s.gap_over_d, (1.0 - depth) / 1.0, 1e-9);
   // The surface reaches lower than (or as low as) any panel corner.
   double corner_gap = 1e300;
-  for (const Panel& p : m.panels) {
+  for (const Panel& p : m.panels()) {
     for (const auto& c : p.corners) corner_gap = std::min(corner_gap, c.z() + 1.0);
   }
   EXPECT_GE(corner_gap, *s.min_gap - 1e-12);
@@ -445,8 +445,8 @@ TEST(Panelizer, SmallestGapOfAPitchedSpheroidIsTheExactSupportDistance) {
   v.placement.wall_height.reset();
   v.placement.gap_over_d = 0.25;
   const Mesh m2 = panelize(v, profile);
-  ASSERT_TRUE(m2.wall_height);
-  EXPECT_NEAR(*m2.wall_height, 0.25 + depth, 1e-9);
+  ASSERT_TRUE(m2.wall_height());
+  EXPECT_NEAR(*m2.wall_height(), 0.25 + depth, 1e-9);
   EXPECT_NEAR(*summarize(v, profile, m2).gap_over_d, 0.25, 1e-12);
 }
 

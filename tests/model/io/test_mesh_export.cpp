@@ -45,7 +45,7 @@ TEST(MeshExport, VtkHoldsEveryPanelWithTrianglesAtThePoles) {
       for (int i = 0; i < points; ++i) {
         Eigen::Vector3d p;
         in >> p.x() >> p.y() >> p.z();
-        EXPECT_LT((p - m.panels[i / 4].corners[i % 4]).norm(), 1e-8) << i;  // %.9g
+        EXPECT_LT((p - m.panel(i / 4).corners[i % 4]).norm(), 1e-8) << i;  // %.9g
       }
     }
     if (word == "POLYGONS") {
@@ -57,13 +57,13 @@ TEST(MeshExport, VtkHoldsEveryPanelWithTrianglesAtThePoles) {
         (n == 3 ? tri : quad)++;
         for (int j = 0, idx = 0; j < n; ++j) in >> idx;
       }
-      EXPECT_EQ(tri, 2 * m.nt);
-      EXPECT_EQ(quad, m.size() - 2 * m.nt);
+      EXPECT_EQ(tri, 2 * m.nt());
+      EXPECT_EQ(quad, m.size() - 2 * m.nt());
     }
   }
   EXPECT_EQ(points, 4 * m.size());
   EXPECT_EQ(polygons, m.size());
-  EXPECT_EQ(size, 5 * m.size() - 2 * m.nt);
+  EXPECT_EQ(size, 5 * m.size() - 2 * m.nt());
   fs::remove_all(dir);
 }
 
@@ -83,7 +83,7 @@ TEST(MeshExport, TecplotIsOneFepointQuadrilateralZoneInTheRequestedUnit) {
   for (int i = 0; i < 80; ++i) {
     Eigen::Vector3d p;
     in >> p.x() >> p.y() >> p.z();
-    EXPECT_LT((p * 0.3048 - m.panels[i / 4].corners[i % 4]).norm(), 1e-8);
+    EXPECT_LT((p * 0.3048 - m.panel(i / 4).corners[i % 4]).norm(), 1e-8);
   }
   for (int e = 0; e < 20; ++e) {
     for (int j = 1; j <= 4; ++j) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "common/error.hpp"
 #include "model/biem/coefficients.hpp"
@@ -101,12 +103,16 @@ TEST(Predict, RejectsAWallThatTouchesOrCutsTheBodyNamingTheGap) {
 
 TEST(Predict, RejectsEmptyOrNonFiniteMeshes) {
   EXPECT_THROW(predict(Mesh{}, Flow{}, options()), InputError);
-  Mesh bad = sphere_mesh(0.5, 8, 8);
-  bad.panels[5].corners[2].x() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(predict(bad, Flow{}, options()), InputError);
-  Mesh flat = sphere_mesh(0.5, 8, 8);
-  flat.panels[3].area = 0.0;
-  EXPECT_THROW(predict(flat, Flow{}, options()), InputError);
+  const Mesh sphere = sphere_mesh(0.5, 8, 8);
+  const auto with = [&](std::vector<Panel> panels) {
+    return Mesh(sphere.nt(), sphere.nx(), std::move(panels), sphere.pivot(), sphere.wall_height());
+  };
+  std::vector<Panel> bad = sphere.panels();
+  bad[5].corners[2].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(predict(with(bad), Flow{}, options()), InputError);
+  std::vector<Panel> flat = sphere.panels();
+  flat[3].area = 0.0;
+  EXPECT_THROW(predict(with(flat), Flow{}, options()), InputError);
 }
 
 TEST(Solver, SingularOrNonFiniteSystemsAreNumericalErrorsNotNaN) {

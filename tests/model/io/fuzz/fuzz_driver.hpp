@@ -18,7 +18,7 @@ inline void mesh_and_check(const Vehicle& v) {
   const Mesh m = panelize(v, profile);
   const MeshSummary s = summarize(v, profile, m);
   if (!std::isfinite(s.area) || !std::isfinite(s.volume)) std::abort();
-  for (const Panel& p : m.panels) {
+  for (const Panel& p : m.panels()) {
     if (!(p.area > 0.0) || std::abs(p.normal.norm() - 1.0) > 1e-9 || !p.centroid.allFinite()) {
       std::abort();
     }
