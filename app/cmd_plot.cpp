@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 
 #include "db/reader.hpp"
+#include "model/geometry/panel_count.hpp"
 #include "ui/plots/figure_export.hpp"
 #include "ui/figures/run_figures.hpp"
 #include "ui/figures/run_source.hpp"
@@ -29,8 +30,8 @@ void run_plot(const PlotOptions& o) {
   namespace fs = std::filesystem;
   tl::ui::ensure_application();  // offscreen: no window, no display needed
 
-  std::optional<tl::ui::PanelCount> panels;
-  if (!o.panels.empty()) panels = tl::ui::parse_panel_count(o.panels);
+  std::optional<tl::model::PanelCount> panels;
+  if (!o.panels.empty()) panels = tl::model::parse_panel_count(o.panels);
 
   // Read-only connections: plotting never migrates a database or holds a recorder up.
   tl::db::Reader reader(o.db);

@@ -79,8 +79,8 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
     const double gap = *mesh_wall_gap(mesh);
     if (!(gap > 0.0)) {
       std::ostringstream s;
-      s << "the body reaches or crosses the wall z = -" << *mesh.wall_height() << " m (smallest gap "
-        << gap << " m); move the wall further away";
+      s << "the body reaches or crosses the wall z = -" << *mesh.wall_height()
+        << " m (smallest gap " << gap << " m); move the wall further away";
       throw InputError("", 0, "height", s.str());
     }
   }

@@ -188,22 +188,14 @@ TEST(RecordedPanelCount, ReadsBothFormsAndNothingElse) {
   const auto session =
       recorded_panel_count(R"({"vehicle": "x", "panels": {"around": 15, "along": 60}})");
   ASSERT_TRUE(session);
-  EXPECT_EQ(session->nt, 15);
-  EXPECT_EQ(session->nx, 60);
+  EXPECT_EQ(session->around, 15);
+  EXPECT_EQ(session->along, 60);
   const auto nested = recorded_panel_count(R"({"prediction": {"panels_nt": 24, "panels_nx": 40}})");
   ASSERT_TRUE(nested);
-  EXPECT_EQ(nested->nx, 40);
+  EXPECT_EQ(nested->along, 40);
   EXPECT_FALSE(recorded_panel_count(R"({"panels": 900})"));
   EXPECT_FALSE(recorded_panel_count("not json"));
   EXPECT_FALSE(recorded_panel_count(""));
-}
-
-TEST(ParsePanelCount, AcceptsNtByNxAndNamesTheOptionOtherwise) {
-  EXPECT_EQ(parse_panel_count("24x40").nx, 40);
-  EXPECT_EQ(parse_panel_count("24\u00d740").nt, 24);
-  EXPECT_THROW(parse_panel_count("24x"), InputError);
-  EXPECT_THROW(parse_panel_count("0x40"), InputError);
-  EXPECT_THROW(parse_panel_count("24x40x2"), InputError);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 # model/ suites, one per sub-folder. The default BIEM suite keeps to meshes of <= ~900 panels;
 # the convergence studies are the separate heavy executable.
 tl_add_test(test_model_geometry
-  SOURCES geometry/test_spline.cpp geometry/test_panel_frame.cpp geometry/test_panelizer.cpp
+  SOURCES geometry/test_spline.cpp geometry/test_panel_frame.cpp geometry/test_panel_count.cpp
+          geometry/test_section_angles.cpp geometry/test_mesh_convergence.cpp
+          geometry/test_panelizer.cpp
   LIBS tl_model tl_test_support)
 tl_add_test(test_model_io
   SOURCES io/test_inp_reader.cpp io/test_toml_vehicle.cpp io/test_mesh_export.cpp

@@ -1,13 +1,17 @@
-// Shared helpers of the geometry tests: vehicles built in code, orientation checks, slopes.
+// Shared helpers of the geometry tests: vehicles built in code, their figures, section polygons,
+// orientation checks, slopes.
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
-#include "model/geometry/mesh.hpp"
+#include "model/geometry/mesh_summary.hpp"
 #include "model/geometry/panel_frame.hpp"
+#include "model/geometry/panelizer.hpp"
 #include "model/geometry/placement.hpp"
+#include "model/geometry/profile.hpp"
 #include "model/geometry/vehicle.hpp"
 
 namespace tl::model::testing {
@@ -26,6 +30,29 @@ inline Vehicle capped_cylinder(double length, double diameter, int nt, int nx) {
   Vehicle v = spheroid(length, diameter, nt, nx);
   v.shape = CappedCylinder{length, diameter};
   return v;
+}
+
+// The figures of the vehicle's own mesh.
+inline MeshSummary summary_of(const Vehicle& v) {
+  const Profile p(v);
+  return summarize(v, p, panelize(v, p));
+}
+
+// The section of a/b = ratio with a = 1 at the corners' angles.
+struct Section2d {
+  double a = 1.0, b = 1.0;
+  Eigen::Vector2d at(double phi) const { return {b * std::sin(phi), a * std::cos(phi)}; }
+};
+
+// The polygon's area over the ellipse's (corners run clockwise seen from +x: y from +z).
+inline double area_ratio(double ratio, const std::vector<double>& phi) {
+  const Section2d e{1.0, 1.0 / ratio};
+  double twice = 0;
+  for (std::size_t l = 0; l + 1 < phi.size(); ++l) {
+    const Eigen::Vector2d p = e.at(phi[l]), q = e.at(phi[l + 1]);
+    twice += q.x() * p.y() - p.x() * q.y();
+  }
+  return 0.5 * twice / (std::numbers::pi * e.a * e.b);
 }
 
 // Least-squares slope of log(y) against log(x): the convergence order when y is an error.

@@ -13,9 +13,9 @@
 namespace tl::model::testing {
 
 // A prolate spheroid with semi-axes (a along x, b around), centre `centre`, in the layout of
-// model/geometry/mesh.hpp: ring k spans the parametric angles β_k..β_{k+1} (β = π k/nx, cosine spacing
-// in x, so spacing is non-uniform along the body), corners on the exact surface, pole rings
-// triangles. Optionally pitched by `pitch` radians about +y through `pivot` (bow up for > 0).
+// model/geometry/mesh.hpp: ring k spans the parametric angles β_k..β_{k+1} (β = π k/nx, cosine
+// spacing in x, so spacing is non-uniform along the body), corners on the exact surface, pole
+// rings triangles. Optionally pitched by `pitch` radians about +y through `pivot` (bow up for > 0).
 // Normals, centroids and areas follow Appendix F (CENTER): the normal from the diagonals, the
 // corners projected onto the plane through their mean, the area centroid of that flat panel.
 inline Mesh spheroid_mesh(double a, double b, int nt, int nx,

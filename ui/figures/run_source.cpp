@@ -9,24 +9,23 @@
 
 #include "common/error.hpp"
 #include "db/queries.hpp"
-#include "model/geometry/panel_count.hpp"
 
 namespace tl::ui {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-std::optional<PanelCount> find_panels(const nlohmann::json& j) {
+std::optional<model::PanelCount> find_panels(const nlohmann::json& j) {
   if (j.is_object()) {
     const auto nt = j.find("panels_nt"), nx = j.find("panels_nx");
     if (nt != j.end() && nx != j.end() && nt->is_number_integer() && nx->is_number_integer())
-      return PanelCount{nt->get<int>(), nx->get<int>()};
+      return model::PanelCount{nt->get<int>(), nx->get<int>()};
     // Runs recorded before tl::session wrote panels_nt/panels_nx: "panels": {"around", "along"}.
     if (const auto p = j.find("panels"); p != j.end() && p->is_object()) {
       const auto around = p->find("around"), along = p->find("along");
       if (around != p->end() && along != p->end() && around->is_number_integer() &&
           along->is_number_integer())
-        return PanelCount{around->get<int>(), along->get<int>()};
+        return model::PanelCount{around->get<int>(), along->get<int>()};
     }
     for (const auto& [key, value] : j.items())
       if (auto p = find_panels(value)) return p;
@@ -39,12 +38,7 @@ std::optional<PanelCount> find_panels(const nlohmann::json& j) {
 
 }  // namespace
 
-PanelCount parse_panel_count(const std::string& text, const std::string& field) {
-  const auto p = model::parse_panel_count(text, "", 0, field);
-  return PanelCount{p.around, p.along};
-}
-
-std::optional<PanelCount> recorded_panel_count(const std::string& configuration_json) {
+std::optional<model::PanelCount> recorded_panel_count(const std::string& configuration_json) {
   if (configuration_json.empty()) return std::nullopt;
   const auto j = nlohmann::json::parse(configuration_json, nullptr, false);
   if (j.is_discarded()) return std::nullopt;
@@ -65,7 +59,7 @@ RunFigureInput run_input(const db::RunRecord& run, const std::vector<db::Reduced
   return in;
 }
 
-RunSource read_run(db::Reader& reader, db::Id run_id, std::optional<PanelCount> panels) {
+RunSource read_run(db::Reader& reader, db::Id run_id, std::optional<model::PanelCount> panels) {
   const auto snapshot = reader.run_snapshot(run_id);
   if (!snapshot)
     throw InputError("", 0, "--run",
@@ -83,7 +77,7 @@ RunSource read_run(db::Reader& reader, db::Id run_id, std::optional<PanelCount> 
 }
 
 void add_predictions(db::Reader& reader, const std::optional<db::VehicleRecord>& vehicle,
-                     const db::RunRecord& run, std::optional<PanelCount> panels,
+                     const db::RunRecord& run, std::optional<model::PanelCount> panels,
                      RunSource& source) {
   auto& in = source.input;
   in.predictions.clear();
@@ -95,8 +89,8 @@ void add_predictions(db::Reader& reader, const std::optional<db::VehicleRecord>&
                                 std::to_string(run.id) + ": no predictions plotted");
     return;
   }
-  in.prediction_label = "potential flow (BIEM, " + std::to_string(panels->nt) + "\u00d7" +
-                        std::to_string(panels->nx) + " panels)";
+  in.prediction_label = "potential flow (BIEM, " + std::to_string(panels->around) + "\u00d7" +
+                        std::to_string(panels->along) + " panels)";
 
   // The measured gap/D range of each pitch angle: the curve is drawn where there are data.
   struct Range {
@@ -114,7 +108,8 @@ void add_predictions(db::Reader& reader, const std::optional<db::VehicleRecord>&
   }
   if (ranges.empty()) return;
   constexpr double kGapTolerance = db::queries::kPredictionKeyTolerance;
-  for (const auto& p : reader.predictions(vehicle->geometry_sha256, panels->nt, panels->nx)) {
+  for (const auto& p :
+       reader.predictions(vehicle->geometry_sha256, panels->around, panels->along)) {
     const double pitch_deg = p.pitch_rad * kDegPerRad;
     for (const auto& r : ranges)
       if (std::abs(r.pitch_deg - pitch_deg) <= kPitchToleranceDeg &&
