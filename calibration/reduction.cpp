@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "common/coefficients.hpp"
 #include "common/error.hpp"
 
 namespace tl::calibration {
@@ -80,12 +81,7 @@ ReducedPoint reduce_point(const PointInput& in) {
 
   out.q = 0.5 * in.rho * U * U;
   // Rows: Cs, Cx, Cy, Cz, Cm as linear functions of the wall-axis load, divided by q later.
-  Eigen::Matrix<double, 5, 6> B = Eigen::Matrix<double, 5, 6>::Zero();
-  B(0, 2) = -1.0 / in.area;
-  B(1, 0) = 1.0 / in.area;
-  B(2, 1) = 1.0 / in.area;
-  B(3, 2) = 1.0 / in.area;
-  B(4, 4) = 1.0 / (in.area * in.length);
+  const Eigen::Matrix<double, 5, 6> B = coefficient_matrix(in.area, in.length);
   const Eigen::Matrix<double, 5, 1> k = B * out.load / out.q;
   const Eigen::Matrix<double, 5, 6> JF = B * T / out.q;
   // q = ½ρU² ⇒ ∂(W/q)/∂U = (∂W/∂U)/q − 2(W/q)/U.

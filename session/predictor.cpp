@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "common/coefficients.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/placement.hpp"
 #include "model/prediction/prediction.hpp"
@@ -41,10 +42,7 @@ double Predictor::gap_over_d(double h, double pitch) const {
 
 Load6 Predictor::per_q_from(const model::Coefficients& c) const {
   const auto ref = reference();
-  Load6 l = Load6::Zero();
-  l << c.cx * ref.frontal_area, c.cy * ref.frontal_area, c.cz * ref.frontal_area, 0.0,
-      c.cm * ref.frontal_area * ref.length, 0.0;
-  return l;
+  return load_per_q(c, ref.frontal_area, ref.length);
 }
 
 PredictedLoads Predictor::predict(double gap_over_d, double pitch) const {

@@ -1,7 +1,9 @@
-// Force and moment coefficients in the lab's conventions (DESIGN.md: Cs, Cx, Cy, Cz, Cm).
+// The BIEM's force and moment in the lab's coefficients (the convention: common/coefficients.hpp).
 #pragma once
 
 #include <Eigen/Core>
+
+#include "common/coefficients.hpp"
 
 namespace tl::model {
 
@@ -11,16 +13,11 @@ struct Reference {
   double length = 0.0;        // m
 };
 
-struct Coefficients {
-  double cs = 0.0;  // force towards the wall (−Fz) / (½ρU²S); > 0 = suction
-  double cx = 0.0;  // Fx / (½ρU²S)
-  double cy = 0.0;  // Fy / (½ρU²S)
-  double cz = 0.0;  // Fz / (½ρU²S)
-  double cm = 0.0;  // My / (½ρU²SL) about the pivot; > 0 turns the bow away from the wall
-};
+// The predictions report in the lab's coefficients.
+using tl::Coefficients;
 
-// With x bow → stern, y starboard, z up from the wall, a positive My (right-handed about +y)
-// lifts the bow (x < pivot) away from the wall: the lab's Cm sign is My's sign.
+// The coefficients of a force and a moment about the pivot (tunnel axes = wall axes) in a
+// stream of the given speed and density.
 Coefficients coefficients(const Eigen::Vector3d& force, const Eigen::Vector3d& moment, double speed,
                           double density, const Reference& reference);
 
