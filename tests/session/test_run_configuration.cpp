@@ -120,5 +120,19 @@ TEST(RunConfiguration, ThePanelCountAloneIsReadLeniently) {
   EXPECT_EQ(p->along, 30);
 }
 
+TEST(RecordedPanelCount, ReadsBothFormsAndNothingElse) {
+  const auto session =
+      recorded_panel_count(R"({"vehicle": "x", "panels": {"around": 15, "along": 60}})");
+  ASSERT_TRUE(session);
+  EXPECT_EQ(session->around, 15);
+  EXPECT_EQ(session->along, 60);
+  const auto nested = recorded_panel_count(R"({"prediction": {"panels_nt": 24, "panels_nx": 40}})");
+  ASSERT_TRUE(nested);
+  EXPECT_EQ(nested->along, 40);
+  EXPECT_FALSE(recorded_panel_count(R"({"panels": 900})"));
+  EXPECT_FALSE(recorded_panel_count("not json"));
+  EXPECT_FALSE(recorded_panel_count(""));
+}
+
 }  // namespace
 }  // namespace tl::session

@@ -8,7 +8,6 @@
 
 #include "common/error.hpp"
 #include "db/queries.hpp"
-#include "model/geometry/panel_count.hpp"
 #include "session/run_configuration.hpp"
 
 namespace tl::ui {
@@ -17,17 +16,6 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 }  // namespace
-
-PanelCount parse_panel_count(const std::string& text, const std::string& field) {
-  const auto p = model::parse_panel_count(text, "", 0, field);
-  return PanelCount{p.around, p.along};
-}
-
-std::optional<PanelCount> recorded_panel_count(const std::string& configuration_json) {
-  const auto p = session::recorded_panel_count(configuration_json);
-  if (!p) return std::nullopt;
-  return PanelCount{p->around, p->along};
-}
 
 RunFigureInput run_input(const db::RunRecord& run, const std::vector<db::ReducedPoint>& points) {
   RunFigureInput in;
@@ -43,7 +31,7 @@ RunFigureInput run_input(const db::RunRecord& run, const std::vector<db::Reduced
   return in;
 }
 
-RunSource read_run(db::Reader& reader, db::Id run_id, std::optional<PanelCount> panels) {
+RunSource read_run(db::Reader& reader, db::Id run_id, std::optional<model::PanelCount> panels) {
   const auto snapshot = reader.run_snapshot(run_id);
   if (!snapshot)
     throw InputError("", 0, "--run",
@@ -61,20 +49,20 @@ RunSource read_run(db::Reader& reader, db::Id run_id, std::optional<PanelCount> 
 }
 
 void add_predictions(db::Reader& reader, const std::optional<db::VehicleRecord>& vehicle,
-                     const db::RunRecord& run, std::optional<PanelCount> panels,
+                     const db::RunRecord& run, std::optional<model::PanelCount> panels,
                      RunSource& source) {
   auto& in = source.input;
   in.predictions.clear();
   if (vehicle) in.vehicle = vehicle->name;
-  if (!panels) panels = recorded_panel_count(run.configuration_json);
+  if (!panels) panels = session::recorded_panel_count(run.configuration_json);
   if (!vehicle || !panels) {
     if (!in.points.empty())
       source.messages.push_back("no panel count given (--panels NTxNX) or recorded in run " +
                                 std::to_string(run.id) + ": no predictions plotted");
     return;
   }
-  in.prediction_label = "potential flow (BIEM, " + std::to_string(panels->nt) + "\u00d7" +
-                        std::to_string(panels->nx) + " panels)";
+  in.prediction_label = "potential flow (BIEM, " + std::to_string(panels->around) + "\u00d7" +
+                        std::to_string(panels->along) + " panels)";
 
   // The measured gap/D range of each pitch angle: the curve is drawn where there are data.
   struct Range {
@@ -92,7 +80,8 @@ void add_predictions(db::Reader& reader, const std::optional<db::VehicleRecord>&
   }
   if (ranges.empty()) return;
   constexpr double kGapTolerance = db::queries::kPredictionKeyTolerance;
-  for (const auto& p : reader.predictions(vehicle->geometry_sha256, panels->nt, panels->nx)) {
+  for (const auto& p :
+       reader.predictions(vehicle->geometry_sha256, panels->around, panels->along)) {
     const double pitch_deg = p.pitch_rad * kDegPerRad;
     for (const auto& r : ranges)
       if (std::abs(r.pitch_deg - pitch_deg) <= kPitchToleranceDeg &&
