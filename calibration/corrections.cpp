@@ -1,4 +1,4 @@
-// Shaft-pressure load, window-deflection fit and tunnel speed from RPM.
+// Shaft-pressure load and window-deflection fit.
 #include "calibration/corrections.hpp"
 
 #include <Eigen/LU>
@@ -76,11 +76,6 @@ DeflectionFit deflection_from_coefficients(double a, double b, double c) {
   fit.b = b;
   fit.c = c;
   return fit;
-}
-
-double TunnelSpeedCalibration::speed_sigma(double rpm, double sigma_rpm) const {
-  return std::sqrt(k * k * sigma_rpm * sigma_rpm + rpm * rpm * sigma_k * sigma_k +
-                   sigma_u0 * sigma_u0);
 }
 
 }  // namespace tl::calibration

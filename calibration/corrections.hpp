@@ -57,16 +57,4 @@ DeflectionFit fit_window_deflection(const std::vector<double>& speeds,
 // A fit given by its coefficients (e.g. the thesis's curve), with no data and no uncertainty.
 DeflectionFit deflection_from_coefficients(double a, double b, double c);
 
-// Tunnel speed from the pump shaft's RPM through the tunnel's linear calibration U = k·RPM + U0.
-struct TunnelSpeedCalibration {
-  double k = 0.0;        // m/s per rev/min
-  double u0 = 0.0;       // m/s
-  double sigma_k = 0.0;  // standard uncertainties of the calibration itself
-  double sigma_u0 = 0.0;
-
-  double speed(double rpm) const { return k * rpm + u0; }
-  // σ_U from σ_rpm and the calibration's own uncertainties (independent).
-  double speed_sigma(double rpm, double sigma_rpm) const;
-};
-
 }  // namespace tl::calibration

@@ -7,6 +7,9 @@
 
 namespace tl {
 
+// Also the six load-cell outputs in volts that the calibration matrix turns into a load (a
+// point's means, the mock's offsets and noise): C·v mixes every channel into every component, so
+// a separate volts type would only add conversions at that one product.
 using Load6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 

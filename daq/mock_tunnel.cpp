@@ -105,7 +105,7 @@ void MockTunnel::set_state(const TunnelState& state) {
 void MockTunnel::set_rpm(double rpm) {
   std::lock_guard lock(mutex_);
   state_.running = rpm != 0.0;
-  state_.speed_mps = cfg_.speed_calibration.speed_mps(rpm);
+  state_.speed_mps = cfg_.speed_calibration.speed(rpm);
 }
 
 TunnelState MockTunnel::state() const {
@@ -172,7 +172,7 @@ Point MockTunnel::acquire(std::stop_token stop, const ProgressCallback& progress
     faults = cfg_.faults;
   }
   f = balance_load(state);
-  const Vector6 cell_v = cfg_.c_true.partialPivLu().solve(f);
+  const Load6 cell_v = cfg_.c_true.partialPivLu().solve(f);
 
   const std::size_t nch = acq_.channels.size();
   const std::size_t scans = acq_.scans;

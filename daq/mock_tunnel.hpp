@@ -9,11 +9,10 @@
 #include <random>
 
 #include "common/load.hpp"
+#include "common/tunnel_speed.hpp"
 #include "daq/device.hpp"
 
 namespace tl::daq {
-
-using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // What the person at the tunnel has set up. Loads are in dynamometer (balance) axes at the
 // dynamometer centre, SI (N, N·m).
@@ -25,14 +24,6 @@ struct TunnelState {
   Load6 hung_load = Load6::Zero();  // calibration weights hung on the arm, applied at the balance
 
   double effective_speed() const { return running ? speed_mps : 0.0; }
-};
-
-// The tunnel's speed calibration: test-section speed from the pump RPM, linear (TORDATA
-// recorded the RPM; the speed came from the tunnel's calibration).
-struct TunnelSpeedCalibration {
-  double mps_per_rpm = 0.01;  // a made-up default: 730 rpm gives 7.3 m/s (24 ft/s)
-  double offset_mps = 0.0;
-  double speed_mps(double rpm) const { return offset_mps + mps_per_rpm * rpm; }
 };
 
 // The hydrodynamic load on the model, injected by the caller (the application turns the BIEM
@@ -64,10 +55,10 @@ struct MockConfig {
 
   // Balance: the loads become volts through v = C_true⁻¹ f + zero_offset_v (+ drift, hum, noise).
   Matrix6 c_true = default_c_true();  // N/V and N·m/V, loads = C_true · volts
-  Vector6 zero_offset_v = (Vector6() << 0.12, -0.08, 0.05, 0.21, -0.15, 0.03).finished();
-  Vector6 noise_v = Vector6::Constant(2e-3);        // Gaussian σ per load-cell channel
-  double spare_noise_v = 2e-3;                      // σ on the spare channels (which read 0 V)
-  Vector6 drift_v_per_s = Vector6::Constant(2e-6);  // slow linear drift, in simulated time
+  Load6 zero_offset_v = (Load6() << 0.12, -0.08, 0.05, 0.21, -0.15, 0.03).finished();
+  Load6 noise_v = Load6::Constant(2e-3);        // Gaussian σ per load-cell channel
+  double spare_noise_v = 2e-3;                  // σ on the spare channels (which read 0 V)
+  Load6 drift_v_per_s = Load6::Constant(2e-6);  // slow linear drift, in simulated time
   double hum_v = 1e-3;   // mains-hum amplitude on every channel (random phase per channel)
   double hum_hz = 60.0;  // 50 or 60; sampled at the scan rate it aliases (60 Hz at 100 Hz -> 40 Hz)
 
@@ -86,7 +77,9 @@ struct MockConfig {
   double window_b = 0.0;    // N/(m/s)
   double window_c = 0.0;    // N
 
-  TunnelSpeedCalibration speed_calibration;
+  // The pump RPM -> water speed line set_rpm() runs the tunnel by; a made-up default:
+  // 730 rpm gives 7.3 m/s (24 ft/s).
+  TunnelSpeedCalibration speed_calibration{0.01, 0.0};
   MockFaults faults;
 
   static Matrix6 default_c_true();

@@ -7,6 +7,7 @@
 #include "calibration/calibration_file.hpp"
 #include "calibration/corrections.hpp"
 #include "calibration/reduction.hpp"
+#include "common/tunnel_speed.hpp"
 #include "daq/point.hpp"
 #include "db/records.hpp"
 
@@ -31,7 +32,7 @@ calibration::DeflectionFit deflection_from_record(const db::CorrectionFitRecord&
 // The rig's RPM-to-speed line with the uncertainty of one RPM reading, kept as a fit record so
 // that a point's speed and its uncertainty can be traced (and recomputed) from the store alone.
 struct TunnelSpeedFit {
-  calibration::TunnelSpeedCalibration line;
+  TunnelSpeedCalibration line;
   double rpm_sigma = 0.0;
 };
 db::CorrectionFitRecord tunnel_speed_record(const TunnelSpeedFit& fit);

@@ -56,7 +56,7 @@ RigConfig parse_rig(TomlTable t) {
 
   if (auto tc = t.table("tunnel")) {
     // U = k·RPM + U0, k and U0 in the rig's speed unit.
-    calibration::TunnelSpeedCalibration cal;
+    TunnelSpeedCalibration cal;
     const double su = rig.speed_unit.to_mps;
     cal.k = tc->required<double>("per_rpm") * su;
     cal.u0 = tc->get_or("offset", 0.0) * su;

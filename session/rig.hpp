@@ -7,6 +7,7 @@
 #include "calibration/corrections.hpp"
 #include "calibration/dynamometer.hpp"
 #include "common/toml_table.hpp"
+#include "common/tunnel_speed.hpp"
 #include "daq/mock_tunnel.hpp"
 
 namespace tl::session {
@@ -29,7 +30,7 @@ struct RigConfig {
   std::string manometer_unit = "in";  // the name of manometer.height_unit
   double manometer_rest = 30.0;       // h0 of a still tunnel, manometer units (mock only)
   double manometer_sigma = 0.05;      // standard uncertainty of one reading, manometer units
-  std::optional<calibration::TunnelSpeedCalibration> tunnel;  // RPM -> U
+  std::optional<TunnelSpeedCalibration> tunnel;  // RPM -> U
   double speed_sigma = 0.01;  // relative standard uncertainty of a speed given directly
   double rpm_sigma = 2.0;     // standard uncertainty of an RPM reading
   SpeedUnit speed_unit;       // how speeds are written in scripts and shown

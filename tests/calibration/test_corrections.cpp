@@ -1,4 +1,4 @@
-// Shaft pressure (worked example), the window-deflection fit and the tunnel speed from RPM.
+// Shaft pressure (worked example) and the window-deflection fit.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -74,13 +74,6 @@ TEST(WindowDeflection, RefusesFewerThanThreeDistinctSpeeds) {
   }
   EXPECT_THROW(fit_window_deflection({1, 2, 3}, {1, 2}), InputError);
   EXPECT_THROW(fit_window_deflection({1, 2, NAN}, {1, 2, 3}), InputError);
-}
-
-TEST(TunnelSpeed, LinearCalibrationAndItsUncertainty) {
-  const TunnelSpeedCalibration cal{0.01, 0.2, 1e-4, 0.01};
-  EXPECT_DOUBLE_EQ(cal.speed(600), 6.2);
-  // σ_U² = k²σ_rpm² + rpm²σ_k² + σ_U0² = (0.05)² + (0.06)² + (0.01)².
-  EXPECT_NEAR(cal.speed_sigma(600, 5), std::sqrt(0.0025 + 0.0036 + 0.0001), 1e-15);
 }
 
 }  // namespace

@@ -1,2 +1,2 @@
 tl_add_test(test_common SOURCES test_error.cpp test_units.cpp test_toml_table.cpp
-  test_atomic_file.cpp LIBS tl_test_support)
+  test_atomic_file.cpp test_tunnel_speed.cpp LIBS tl_test_support)

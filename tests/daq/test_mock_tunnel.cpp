@@ -37,7 +37,7 @@ double mean_tolerance(double sigma, std::size_t n, int bits, double span = 20.0)
   return 5.0 * sigma / std::sqrt(static_cast<double>(n)) + 0.5 * lsb;
 }
 
-Vector6 expected_volts(const MockConfig& c, const Load6& f) {
+Load6 expected_volts(const MockConfig& c, const Load6& f) {
   return c.c_true.fullPivLu().solve(f) + c.zero_offset_v;
 }
 
@@ -48,7 +48,7 @@ TEST(MockTunnel, MeanVoltsAreTrueCalibrationInverseTimesLoadPlusOffsets) {
     mock.configure({});  // the thesis's point: six channels, 100 Hz, 500 scans
     const Point p = mock.acquire();
     ASSERT_EQ(p.scans, 500u);
-    const Vector6 want = expected_volts(cfg, kLoad);
+    const Load6 want = expected_volts(cfg, kLoad);
     for (int k = 0; k < 6; ++k) {
       EXPECT_NEAR(p.stats[k].mean_v, want[k], mean_tolerance(cfg.noise_v[k], 500, bits))
           << bits << " bits, channel " << k;
@@ -71,7 +71,7 @@ TEST(MockTunnel, WithoutNoiseEverySampleIsTheNearestCountOfTheTrueVolts) {
   a.scans = 10;
   mock.configure(a);
   const Point p = mock.acquire();
-  const Vector6 want = expected_volts(cfg, kLoad);
+  const Load6 want = expected_volts(cfg, kLoad);
   for (int k = 0; k < 6; ++k) {
     const double code = std::nearbyint((want[k] + 10.0) / 20.0 * 4095.0);
     EXPECT_EQ(p.raw_at(7, k), static_cast<std::uint32_t>(code));
@@ -100,7 +100,7 @@ TEST(MockTunnel, HungCalibrationLoadAddsToTheInjectedLoad) {
   mock.set_state(s);
   mock.configure({});
   const Point p = mock.acquire();
-  const Vector6 want = expected_volts(cfg, kLoad + s.hung_load);
+  const Load6 want = expected_volts(cfg, kLoad + s.hung_load);
   for (int k = 0; k < 6; ++k)
     EXPECT_NEAR(p.stats[k].mean_v, want[k], mean_tolerance(cfg.noise_v[k], 500, 16));
 }
@@ -146,7 +146,7 @@ TEST(MockTunnel, ShaftPressureAndWindowDeflectionAddToFzWithSpeed) {
   const double dp = -0.79 * 0.5 * 998.2 * u * u;
   Load6 f = kLoad;
   f[2] += dp * std::numbers::pi * 0.0127 * 0.0127 + (-0.05 * u * u + 0.01 * u);
-  const Vector6 want = expected_volts(cfg, f);
+  const Load6 want = expected_volts(cfg, f);
   for (int k = 0; k < 6; ++k)
     EXPECT_NEAR(p.stats[k].mean_v, want[k], mean_tolerance(cfg.noise_v[k], 500, 16)) << k;
   EXPECT_DOUBLE_EQ(mock.balance_load(s)[2], f[2]);
@@ -204,12 +204,12 @@ TEST(MockTunnel, ManometerReadsShaftPressureOverRhoGWithItsNoise) {
 
 TEST(MockTunnel, DriftShowsAsTheDriftRateTimesTheMeanSampleTime) {
   MockConfig cfg = quiet_rig(16);
-  cfg.drift_v_per_s = Vector6::Constant(1e-3);  // exaggerated: 1 mV/s
+  cfg.drift_v_per_s = Load6::Constant(1e-3);  // exaggerated: 1 mV/s
   MockTunnel mock(cfg, [](const TunnelState&) { return kLoad; });
   mock.advance(100.0);  // a hundred seconds after the zero reading
   mock.configure({});
   const Point p = mock.acquire();
-  const Vector6 base = expected_volts(cfg, kLoad);
+  const Load6 base = expected_volts(cfg, kLoad);
   for (int k = 0; k < 6; ++k) {
     // Sample s of channel k is taken at 100 + s/100 + k·10 µs: the mean time is 100 + 2.495 s.
     const double t_mean = 100.0 + 499.0 / 2.0 / 100.0 + k * cfg.convert_interval_s;
@@ -227,7 +227,7 @@ TEST(MockTunnel, SixtyHertzHumAliasesAt100HzAndAveragesOutOverWholeAliasPeriods)
   MockTunnel mock(cfg, [](const TunnelState&) { return kLoad; });
   mock.configure({});
   const Point p = mock.acquire();
-  const Vector6 want = expected_volts(cfg, kLoad);
+  const Load6 want = expected_volts(cfg, kLoad);
   const double lsb = 20.0 / (std::pow(2.0, 24) - 1.0);
   for (int k = 0; k < 6; ++k) {
     // 60 Hz sampled at 100 Hz repeats every 5 scans (alias at 40 Hz): 500 scans hold 100 whole

@@ -36,7 +36,7 @@ TEST_F(Reprocess, ARunRecordedWithAStaleCalibrationComesRightWithTheNewOne) {
       .tare(std::get<session::TareScript>(tare.body));
 
   // Each cell's amplifier now gives 5-25 % more volts for the same load: loads = C' · volts.
-  config.c_true = config.c_true * daq::Vector6(0.85, 0.9, 0.8, 0.9, 0.75, 0.95).asDiagonal();
+  config.c_true = config.c_true * Load6(0.85, 0.9, 0.8, 0.9, 0.75, 0.95).asDiagonal();
   daq::MockTunnel rebuilt(config);
   const auto recorded = session::Session({store, rebuilt, &rebuilt}, run.header, {})
                             .measure(std::get<session::RunScript>(run.body));
