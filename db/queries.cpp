@@ -305,8 +305,9 @@ std::vector<ReductionRecord> reductions(SQLite::Database& db, Id point_id) {
   return out;
 }
 
-std::vector<ReducedPoint> reduced_points(SQLite::Database& db, Id run_id, int after_sequence) {
-  std::vector<ReducedPoint> out;
+std::vector<PointWithReduction> reduced_points(SQLite::Database& db, Id run_id,
+                                               int after_sequence) {
+  std::vector<PointWithReduction> out;
   for (auto& p : points(db, run_id, false, after_sequence)) {
     auto reduction = current_reduction(db, p.id);
     out.push_back({std::move(p), std::move(reduction)});

@@ -25,7 +25,8 @@ std::vector<PointRecord> points(SQLite::Database& db, Id run_id, bool with_raw,
                                 int after_sequence = 0);
 std::optional<ReductionRecord> current_reduction(SQLite::Database& db, Id point_id);
 std::vector<ReductionRecord> reductions(SQLite::Database& db, Id point_id);
-std::vector<ReducedPoint> reduced_points(SQLite::Database& db, Id run_id, int after_sequence = 0);
+std::vector<PointWithReduction> reduced_points(SQLite::Database& db, Id run_id,
+                                               int after_sequence = 0);
 std::optional<PredictionRecord> find_prediction(SQLite::Database& db, const PredictionKey& key);
 // Every prediction of a vehicle at a panel count, the newest of each (gap/D, pitch) only, in
 // order of pitch, then gap/D.

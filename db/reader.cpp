@@ -84,7 +84,7 @@ std::vector<PredictionRecord> Reader::predictions(const std::string& vehicle_sha
   });
 }
 
-std::vector<ReducedPoint> Reader::points_after(Id run_id, int after_sequence) {
+std::vector<PointWithReduction> Reader::points_after(Id run_id, int after_sequence) {
   return in_snapshot(
       db_, "reading the points of run " + std::to_string(run_id),
       [&](SQLite::Database& sql) { return queries::reduced_points(sql, run_id, after_sequence); });

@@ -14,7 +14,7 @@ namespace tl::db {
 // reductions belong together even while a recorder is adding points.
 struct RunSnapshot {
   RunRecord run;
-  std::vector<ReducedPoint> points;  // sequence order, raw counts left empty
+  std::vector<PointWithReduction> points;  // sequence order, raw counts left empty
 };
 
 // Each call is one short read transaction on a read-only connection. In WAL mode a reader
@@ -31,7 +31,7 @@ class Reader {
   std::optional<CalibrationRecord> calibration(Id id);
   std::optional<RunSnapshot> run_snapshot(Id run_id);
   // The points of a run with sequence > after_sequence (for a live plot that polls).
-  std::vector<ReducedPoint> points_after(Id run_id, int after_sequence);
+  std::vector<PointWithReduction> points_after(Id run_id, int after_sequence);
   // The newest prediction of each configuration of a vehicle at a panel count (pitch, gap/D
   // order): the curves beside a run's points.
   std::vector<PredictionRecord> predictions(const std::string& vehicle_sha256, int panels_nt,

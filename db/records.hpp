@@ -164,7 +164,7 @@ struct PredictionKey {
 };
 
 // A point with its current reduction, as the GUI and the exporters want it.
-struct ReducedPoint {
+struct PointWithReduction {
   PointRecord point;  // raw.counts left empty unless asked for
   std::optional<ReductionRecord> reduction;
 };

@@ -421,7 +421,7 @@ std::vector<ReductionRecord> Store::reductions(Id point_id) {
               [&](SQLite::Database& sql) { return queries::reductions(sql, point_id); });
 }
 
-std::vector<ReducedPoint> Store::reduced_points(Id run_id) {
+std::vector<PointWithReduction> Store::reduced_points(Id run_id) {
   return read(db_, "reading the points of run " + std::to_string(run_id),
               [&](SQLite::Database& sql) { return queries::reduced_points(sql, run_id); });
 }

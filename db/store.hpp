@@ -61,7 +61,7 @@ class Store {
   std::optional<ReductionRecord> current_reduction(Id point_id);
   std::vector<ReductionRecord> reductions(Id point_id);  // oldest first
   // Each point of the run with its current reduction (without raw counts), in sequence order.
-  std::vector<ReducedPoint> reduced_points(Id run_id);
+  std::vector<PointWithReduction> reduced_points(Id run_id);
 
   // Predictions are unique per (vehicle, panels, gap/D, pitch, program version).
   Id add_prediction(PredictionRecord prediction);

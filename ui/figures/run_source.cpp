@@ -51,7 +51,8 @@ std::optional<PanelCount> recorded_panel_count(const std::string& configuration_
   return find_panels(j);
 }
 
-RunFigureInput run_input(const db::RunRecord& run, const std::vector<db::ReducedPoint>& points) {
+RunFigureInput run_input(const db::RunRecord& run,
+                         const std::vector<db::PointWithReduction>& points) {
   RunFigureInput in;
   in.run_id = run.id;
   in.date = run.started_utc.substr(0, 10);

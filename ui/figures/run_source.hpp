@@ -46,6 +46,7 @@ void add_predictions(db::Reader& reader, const std::optional<db::VehicleRecord>&
                      const db::RunRecord& run, std::optional<PanelCount> panels, RunSource& source);
 
 // The figures' input from the points of a snapshot, without predictions.
-RunFigureInput run_input(const db::RunRecord& run, const std::vector<db::ReducedPoint>& points);
+RunFigureInput run_input(const db::RunRecord& run,
+                         const std::vector<db::PointWithReduction>& points);
 
 }  // namespace tl::ui
