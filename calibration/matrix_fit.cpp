@@ -116,6 +116,84 @@ Load6 percent_of(const Load6& value, const Load6& reference) {
   return p;
 }
 
+// The residuals of the fit and their summaries per component: r.residuals, residual_rms,
+// residual_max, max_applied and the percentages.
+void add_residuals(const Eigen::MatrixXd& fitted, const Eigen::MatrixXd& Ft, CalibrationReport& r) {
+  r.residuals = fitted - Ft;
+  r.residual_rms = column_rms(r.residuals);
+  r.residual_max = column_max_abs(r.residuals);
+  r.max_applied = column_max_abs(Ft);
+  r.residual_rms_percent = percent_of(r.residual_rms, r.max_applied);
+  r.residual_max_percent = percent_of(r.residual_max, r.max_applied);
+}
+
+// G, the degrees of freedom, Σ and the standard errors of C, from the fit's QR and residuals.
+void add_statistics(const Eigen::ColPivHouseholderQR<Eigen::MatrixXd>& qr, CalibrationReport& r) {
+  // G = (LLᵀ)⁻¹ from the triangular factor (Lt P = Q R ⇒ LLᵀ = P RᵀR Pᵀ), not by forming and
+  // inverting the normal matrix, whose condition is the square of L's.
+  const Matrix6 R = qr.matrixR().topLeftCorner(6, 6).triangularView<Eigen::Upper>();
+  const Matrix6 Rinv = R.triangularView<Eigen::Upper>().solve(Matrix6::Identity());
+  const Matrix6 P = qr.colsPermutation().toDenseMatrix().cast<double>();
+  r.gram_inverse = P * (Rinv * Rinv.transpose()) * P.transpose();
+  r.dof = r.cases - 6;
+  if (r.dof > 0) {
+    r.residual_covariance = r.residuals.transpose() * r.residuals / static_cast<double>(r.dof);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        r.std_error(i, j) = std::sqrt(r.residual_covariance(i, i) * r.gram_inverse(j, j));
+  }
+}
+
+double condition_number(const Eigen::MatrixXd& Lt) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Lt);
+  return svd.singularValues()(0) / svd.singularValues()(5);
+}
+
+// K = C⁻¹ and each load's share of the load cells (left zero when C is singular).
+void add_sensitivity(CalibrationReport& r) {
+  const Eigen::FullPivLU<Matrix6> lu(r.C);
+  if (lu.isInvertible()) {
+    r.sensitivity = lu.inverse();
+    for (int j = 0; j < 6; ++j)
+      r.cell_share.col(j) =
+          100.0 * r.sensitivity.col(j) / r.sensitivity.col(j).cwiseAbs().maxCoeff();
+  }
+}
+
+Matrix6 cross_talk(const Eigen::MatrixXd& Ft, const Eigen::MatrixXd& fitted) {
+  // X: least-squares response of the fitted loads to the applied ones (Ft Xᵀ ≈ fitted).
+  const Matrix6 X = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(Ft).solve(fitted).transpose();
+  Matrix6 percent;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) percent(i, j) = 100.0 * X(i, j) / X(j, j);
+  return percent;
+}
+
+// Each case predicted by the fit of the others (N ≥ 7). Without some case the rest may not
+// determine C (a sequence of one weight): then there is no leave-one-out, and its residuals have
+// no rows.
+void add_leave_one_out(const Eigen::MatrixXd& Lt, const Eigen::MatrixXd& Ft, CalibrationReport& r) {
+  const Eigen::Index n = Lt.rows();
+  Eigen::MatrixXd loo(n, 6);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::MatrixXd Lk(n - 1, 6), Fk(n - 1, 6);
+    Lk << Lt.topRows(k), Lt.bottomRows(n - 1 - k);
+    Fk << Ft.topRows(k), Ft.bottomRows(n - 1 - k);
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qk(Lk);
+    if (qk.rank() < 6) {
+      r.loo_residuals.resize(0, 6);
+      return;
+    }
+    const Matrix6 Ck = qk.solve(Fk).transpose();
+    loo.row(k) = (Ck * Lt.row(k).transpose() - Ft.row(k).transpose()).transpose();
+  }
+  r.has_leave_one_out = true;
+  r.loo_residuals = std::move(loo);
+  r.loo_rms = column_rms(r.loo_residuals);
+  r.loo_max = column_max_abs(r.loo_residuals);
+  r.loo_rms_percent = percent_of(r.loo_rms, r.max_applied);
+}
+
 }  // namespace
 
 Matrix6 least_squares_matrix(const Eigen::MatrixXd& readings_n_by_6,
@@ -143,74 +221,17 @@ CalibrationReport fit_calibration(const LoadCases& cases, const std::string& sou
   if (auto why = refusal_of(Lt, Ft, cases))
     throw InputError(source, 0, "calibration refused", *why);
 
-  const auto n = Lt.rows();
   CalibrationReport r;
-  r.cases = static_cast<int>(n);
+  r.cases = static_cast<int>(Lt.rows());
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Lt);
   r.C = qr.solve(Ft).transpose();
-
   const Eigen::MatrixXd fitted = Lt * r.C.transpose();
-  r.residuals = fitted - Ft;
-  r.residual_rms = column_rms(r.residuals);
-  r.residual_max = column_max_abs(r.residuals);
-  r.max_applied = column_max_abs(Ft);
-  r.residual_rms_percent = percent_of(r.residual_rms, r.max_applied);
-  r.residual_max_percent = percent_of(r.residual_max, r.max_applied);
-
-  // G = (LLᵀ)⁻¹ from the triangular factor (Lt P = Q R ⇒ LLᵀ = P RᵀR Pᵀ), not by forming and
-  // inverting the normal matrix, whose condition is the square of L's.
-  const Matrix6 R = qr.matrixR().topLeftCorner(6, 6).triangularView<Eigen::Upper>();
-  const Matrix6 Rinv = R.triangularView<Eigen::Upper>().solve(Matrix6::Identity());
-  const Matrix6 P = qr.colsPermutation().toDenseMatrix().cast<double>();
-  r.gram_inverse = P * (Rinv * Rinv.transpose()) * P.transpose();
-  r.dof = static_cast<int>(n) - 6;
-  if (r.dof > 0) {
-    r.residual_covariance = r.residuals.transpose() * r.residuals / static_cast<double>(r.dof);
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j)
-        r.std_error(i, j) = std::sqrt(r.residual_covariance(i, i) * r.gram_inverse(j, j));
-  }
-
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Lt);
-  r.condition = svd.singularValues()(0) / svd.singularValues()(5);
-
-  const Eigen::FullPivLU<Matrix6> lu(r.C);
-  if (lu.isInvertible()) {
-    r.sensitivity = lu.inverse();
-    for (int j = 0; j < 6; ++j)
-      r.cell_share.col(j) =
-          100.0 * r.sensitivity.col(j) / r.sensitivity.col(j).cwiseAbs().maxCoeff();
-  }
-
-  // X: least-squares response of the fitted loads to the applied ones (Ft Xᵀ ≈ fitted).
-  const Matrix6 X = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(Ft).solve(fitted).transpose();
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) r.cross_talk(i, j) = 100.0 * X(i, j) / X(j, j);
-
-  if (n >= 7) {
-    r.has_leave_one_out = true;
-    r.loo_residuals.resize(n, 6);
-    for (Eigen::Index k = 0; k < n && r.has_leave_one_out; ++k) {
-      Eigen::MatrixXd Lk(n - 1, 6), Fk(n - 1, 6);
-      Lk << Lt.topRows(k), Lt.bottomRows(n - 1 - k);
-      Fk << Ft.topRows(k), Ft.bottomRows(n - 1 - k);
-      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qk(Lk);
-      if (qk.rank() < 6) {
-        // Without case k the rest cannot determine C (a sequence of one weight): no LOO.
-        r.has_leave_one_out = false;
-        break;
-      }
-      const Matrix6 Ck = qk.solve(Fk).transpose();
-      r.loo_residuals.row(k) = (Ck * Lt.row(k).transpose() - Ft.row(k).transpose()).transpose();
-    }
-    if (r.has_leave_one_out) {
-      r.loo_rms = column_rms(r.loo_residuals);
-      r.loo_max = column_max_abs(r.loo_residuals);
-      r.loo_rms_percent = percent_of(r.loo_rms, r.max_applied);
-    } else {
-      r.loo_residuals.resize(0, 6);
-    }
-  }
+  add_residuals(fitted, Ft, r);
+  add_statistics(qr, r);
+  r.condition = condition_number(Lt);
+  add_sensitivity(r);
+  r.cross_talk = cross_talk(Ft, fitted);
+  if (Lt.rows() >= 7) add_leave_one_out(Lt, Ft, r);
   return r;
 }
 
