@@ -10,7 +10,13 @@ add_library(tl_daq STATIC device_factory.cpp)
 target_link_libraries(tl_daq PUBLIC tl_daq_base)
 
 if(COMEDI_FOUND)
-  add_library(tl_daq_comedi_core STATIC comedi_device.cpp)
+  add_library(tl_daq_comedi_core STATIC
+    comedi_device.cpp        # open, describe the analog input, choose how to acquire
+    comedi_command.cpp       # board-timed: set up, test, stream and stop a command
+    comedi_reads.cpp         # software-timed: paced comedi_data_read
+    comedi_calibration.cpp   # counts to volts: softcal file, hardcal, linear
+    comedi_terms.cpp         # comedilib's constants and errors in the program's terms
+    comedi_describe.cpp)     # `tunnellab devices`: a board and its subdevices
   target_include_directories(tl_daq_comedi_core PUBLIC ${COMEDI_INCLUDE_DIRS})
   target_link_libraries(tl_daq_comedi_core PUBLIC tl_daq_base)
 

@@ -1,15 +1,20 @@
 // A Comedi board (comedilib) behind the Device interface: timed commands, softcal/hardcal volts.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "daq/board_summary.hpp"
 #include "daq/device.hpp"
 
 struct comedi_t_struct;  // comedilib's opaque device handle (comedi_t)
 
 namespace tl::daq {
+
+namespace detail {
+class BoardCalibration;
+}
 
 struct ComediOptions {
   std::string path = "/dev/comedi0";
@@ -37,26 +42,21 @@ class ComediDevice : public Device {
   Point acquire(std::stop_token stop = {}, const ProgressCallback& progress = {}) override;
 
  private:
-  struct Converter;
-  AcquisitionError error(std::string operation) const;  // from comedi_errno()
   void check_config(const AcquisitionConfig& config) const;
-  std::vector<Converter> converters(const AcquisitionConfig& config, std::string& description);
+  Point new_point(bool hardware_timed) const;  // what a point says of its channels, both ways
+  // Board-timed (comedi_command.cpp); falls back to reads when the board offers no such command.
   Point acquire_by_command(std::stop_token stop, const ProgressCallback& progress);
+  // Software-timed (comedi_reads.cpp).
   Point acquire_by_reads(std::stop_token stop, const ProgressCallback& progress);
-  void finish(Point& point, const std::vector<Converter>& conv) const;
+  void read_scan(std::size_t scan, std::vector<std::uint32_t>& raw);
 
   ComediOptions options_;
   AcquisitionConfig acq_;
   comedi_t_struct* dev_ = nullptr;
-  void* calibration_ = nullptr;  // comedi_calibration_t*, parsed once per open
-  std::string calibration_path_;
+  std::unique_ptr<detail::BoardCalibration> calibration_;  // read once per open
   unsigned subdevice_ = 0;
   unsigned flags_ = 0;  // comedi_get_subdevice_flags
   DeviceInfo info_;
 };
-
-// Opens one Comedi device file and describes its board and subdevices (never throws: a
-// failure to open is reported in BoardSummary::error).
-BoardSummary describe_comedi_board(const std::string& path);
 
 }  // namespace tl::daq

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "common/error.hpp"
+#include "common/short_number.hpp"
 
 namespace tl::daq {
 
@@ -29,12 +29,6 @@ namespace {
 [[noreturn]] void bad(const std::string& field, const std::string& what) {
   throw tl::InputError("", 0, field, what);
 }
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
 }  // namespace
 
 void validate_config(const AcquisitionConfig& config, const DeviceInfo& info, double max_rate_hz) {
@@ -55,8 +49,8 @@ void validate_config(const AcquisitionConfig& config, const DeviceInfo& info, do
   if (!(config.rate_hz > 0.0) || !std::isfinite(config.rate_hz))
     bad("rate_hz", "the scan rate must be a positive number of scans per second");
   if (config.rate_hz > max_rate_hz)
-    bad("rate_hz", "the scan rate " + num(config.rate_hz) + " Hz is above the " + num(max_rate_hz) +
-                       " Hz that " + info.name + " accepts for " +
+    bad("rate_hz", "the scan rate " + short_number(config.rate_hz) + " Hz is above the " +
+                       short_number(max_rate_hz) + " Hz that " + info.name + " accepts for " +
                        std::to_string(config.channels.size()) + " channels");
   if (config.scans == 0) bad("scans", "at least one scan is needed");
   // A point is held in memory twice (counts and volts): refuse what cannot fit rather than die.
@@ -93,6 +87,10 @@ std::vector<unsigned> parse_channels(std::string_view text) {
     pos = comma + 1;
   }
   return out;
+}
+
+std::size_t progress_interval(double rate_hz) {
+  return std::max<std::size_t>(1, static_cast<std::size_t>(rate_hz / 20.0));
 }
 
 }  // namespace tl::daq

@@ -62,6 +62,10 @@ struct Progress {
 };
 using ProgressCallback = std::function<void(const Progress&)>;
 
+// The scans between two progress reports at a scan rate: about 20 reports a second of device
+// time, and never fewer scans than one.
+std::size_t progress_interval(double rate_hz);
+
 // A source of analog-input points. Not thread-safe: one thread acquires; another may only
 // request a stop through the stop_token passed to acquire().
 class Device {

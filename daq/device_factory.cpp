@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #ifdef TL_HAVE_COMEDI
+#include "daq/comedi_describe.hpp"
 #include "daq/comedi_device.hpp"
 #endif
 

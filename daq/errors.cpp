@@ -107,6 +107,12 @@ std::string advice_for(ErrorKind kind, std::string_view device) {
   return {};
 }
 
+AcquisitionError cancellation(std::string device, std::string operation) {
+  std::string advice = advice_for(ErrorKind::Cancelled, device);
+  return AcquisitionError(ErrorKind::Cancelled, std::move(device), std::move(operation),
+                          "cancelled", std::move(advice));
+}
+
 AcquisitionError error_from_errno(int err, std::string device, std::string operation,
                                   std::string words) {
   const ErrorKind kind = kind_from_errno(err);

@@ -46,6 +46,9 @@ ErrorKind kind_from_errno(int err);
 // What to do about a failure of this kind, for a person at the tunnel.
 std::string advice_for(ErrorKind kind, std::string_view device);
 
+// The point in progress was stopped on the caller's request (Cancelled, with its advice).
+AcquisitionError cancellation(std::string device, std::string operation);
+
 // An AcquisitionError from an errno value and the library's words for it (comedi_strerror).
 AcquisitionError error_from_errno(int err, std::string device, std::string operation,
                                   std::string words);

@@ -207,8 +207,7 @@ Point MockTunnel::acquire(std::stop_token stop, const ProgressCallback& progress
   const auto wall0 = std::chrono::steady_clock::now();
 
   const double omega = 2.0 * std::numbers::pi * cfg_.hum_hz;
-  const std::size_t report_every =
-      std::max<std::size_t>(1, static_cast<std::size_t>(acq_.rate_hz / 20.0));
+  const std::size_t report_every = progress_interval(acq_.rate_hz);
   for (std::size_t s = 0; s < scans; ++s) {
     if (faults.vanish_after_scans && scans_since_open_ + s >= *faults.vanish_after_scans) {
       open_ = false;
@@ -220,9 +219,7 @@ Point MockTunnel::acquire(std::stop_token stop, const ProgressCallback& progress
     }
     if ((s & 63) == 0 && stop.stop_requested()) {
       time_s_ += static_cast<double>(s) * period;
-      throw AcquisitionError(ErrorKind::Cancelled, "mock",
-                             "scan " + std::to_string(s + 1) + " of " + std::to_string(scans),
-                             "cancelled", advice_for(ErrorKind::Cancelled, "mock"));
+      throw cancellation("mock", "scan " + std::to_string(s + 1) + " of " + std::to_string(scans));
     }
     const double ts = time_s_ + static_cast<double>(s) * period;
     for (std::size_t k = 0; k < nch; ++k) {

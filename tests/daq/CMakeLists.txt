@@ -5,7 +5,9 @@ tl_add_test(test_daq SOURCES test_point.cpp test_errors.cpp test_mock_tunnel.cpp
 
 if(COMEDI_FOUND)
   # The Comedi device code linked against the scripted fake instead of comedilib.
-  tl_add_test(test_daq_comedi_fake SOURCES test_comedi_fake.cpp fake_comedi.cpp
+  tl_add_test(test_daq_comedi_fake
+              SOURCES test_comedi_open.cpp test_comedi_acquire.cpp test_comedi_faults.cpp
+                      test_comedi_volts.cpp fake_comedi.cpp
               LIBS tl_daq_comedi_core)
   target_include_directories(test_daq_comedi_fake PRIVATE ${COMEDI_INCLUDE_DIRS})
   # The real board, skipped when the machine has none.

@@ -1,0 +1,106 @@
+// The Comedi device against scripted boards: a point that fails midway (overflow, a vanishing
+// board, a stall, a cancel) is discarded, and the board is usable after.
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stop_token>
+
+#include "daq/comedi_device.hpp"
+#include "tests/daq/comedi_fake_support.hpp"
+#include "tests/daq/fake_comedi.hpp"
+
+namespace tl::daq {
+namespace {
+
+using fake::Board;
+
+TEST(ComediFake, OverflowMidPointDiscardsThePointCancelsAndTheNextPointWorks) {
+  Board b;
+  b.overflow_after_scans = 30;
+  fake::install(b);
+  ComediDevice dev({"/dev/comedi0", "", 2.0});
+  dev.configure(six_channels(100));
+  const auto e = expect_acquisition_error([&] { dev.acquire(); });
+  EXPECT_EQ(e.kind(), ErrorKind::Overflow);
+  EXPECT_EQ(e.words(), std::strerror(EPIPE));
+  EXPECT_NE(e.operation().find("after 30 of 100 scans"), std::string::npos);
+  EXPECT_NE(e.advice().find("lower the rate"), std::string::npos);
+  EXPECT_GE(fake::calls().cancels, 1);
+  EXPECT_TRUE(dev.is_open());  // an overflow does not lose the board
+
+  fake::board().overflow_after_scans.reset();
+  const Point p = dev.acquire();  // the program keeps going
+  EXPECT_EQ(p.raw.size(), 600u);
+  EXPECT_EQ(fake::calls().commands, 2);
+}
+
+TEST(ComediFake, DeviceVanishingMidCommandIsDeviceGoneAndCanBeReopened) {
+  Board b;
+  b.vanish_after_scans = 12;
+  fake::install(b);
+  ComediDevice dev({"/dev/comedi0", "", 2.0});
+  dev.configure(six_channels(100));
+  const auto e = expect_acquisition_error([&] { dev.acquire(); });
+  EXPECT_EQ(e.kind(), ErrorKind::DeviceGone);
+  EXPECT_EQ(e.words(), std::strerror(ENODEV));
+  EXPECT_FALSE(dev.is_open());  // the dead handle was closed
+
+  // Plugged back in: the same object acquires again.
+  fake::board().vanish_after_scans.reset();
+  const Point p = dev.acquire();
+  EXPECT_EQ(p.scans, 100u);
+  EXPECT_EQ(fake::calls().opens, 2);
+}
+
+TEST(ComediFake, DeviceVanishingDuringSoftwareReadsIsDeviceGone) {
+  Board b;
+  b.commands = false;
+  b.vanish_after_scans = 3;
+  fake::install(b);
+  ComediDevice dev({"/dev/comedi0", "", 2.0});
+  dev.configure(six_channels(10, 1000.0));
+  const auto e = expect_acquisition_error([&] { dev.acquire(); });
+  EXPECT_EQ(e.kind(), ErrorKind::DeviceGone);
+  EXPECT_FALSE(dev.is_open());
+  EXPECT_EQ(fake::calls().data_reads, 19);  // 3 whole scans, then the first read of scan 4 fails
+}
+
+TEST(ComediFake, BoardThatStopsDeliveringTimesOutAndIsCancelled) {
+  Board b;
+  b.stall_after_scans = 5;
+  fake::install(b);
+  ComediDevice dev({"/dev/comedi0", "", 0.2});  // 0.2 s + two periods
+  dev.configure(six_channels(100));
+  const auto e = expect_acquisition_error([&] { dev.acquire(); });
+  EXPECT_EQ(e.kind(), ErrorKind::Timeout);
+  EXPECT_NE(e.words().find("after 5 of 100 scans"), std::string::npos);
+  EXPECT_GE(fake::calls().cancels, 1);
+}
+
+TEST(ComediFake, CancellingFromTheProgressCallbackStopsTheCommand) {
+  Board b;
+  b.chunk_bytes = 12;  // one scan per read, so progress comes often
+  fake::install(b);
+  ComediDevice dev({"/dev/comedi0", "", 2.0});
+  dev.configure(six_channels(500));
+  std::stop_source stop;
+  std::size_t last_done = 0;
+  const auto e = expect_acquisition_error([&] {
+    dev.acquire(stop.get_token(), [&](const Progress& pr) {
+      EXPECT_GT(pr.scans_done, last_done);
+      EXPECT_EQ(pr.scans_total, 500u);
+      EXPECT_EQ(pr.last_scan_v.size(), 6u);
+      last_done = pr.scans_done;
+      if (pr.scans_done >= 100) stop.request_stop();
+    });
+  });
+  EXPECT_EQ(e.kind(), ErrorKind::Cancelled);
+  EXPECT_GE(last_done, 100u);
+  EXPECT_LT(last_done, 500u);
+  EXPECT_GE(fake::calls().cancels, 1);
+  EXPECT_TRUE(dev.is_open());
+}
+
+}  // namespace
+}  // namespace tl::daq
