@@ -1,7 +1,9 @@
 # daq tests: points, errors, the mock tunnel, the factory, and the Comedi device against a fake
 # comedilib (and against /dev/comedi0 when there is one).
-tl_add_test(test_daq SOURCES test_point.cpp test_errors.cpp test_mock_tunnel.cpp
-            test_device_factory.cpp LIBS tl_daq)
+tl_add_test(test_daq
+            SOURCES test_point.cpp test_errors.cpp test_mock_tunnel.cpp test_mock_signal.cpp
+                    test_mock_faults.cpp test_mock_device.cpp test_device_factory.cpp
+            LIBS tl_daq)
 
 if(COMEDI_FOUND)
   # The Comedi device code linked against the scripted fake instead of comedilib.

@@ -1,45 +1,16 @@
 // The mock tunnel: a known load in, C_true⁻¹·f + offsets out, and each effect of the rig on its
-// own.
+// own (hung weights, shaft pressure, window deflection, the RPM line, the manometer).
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
-#include <chrono>
 #include <cmath>
 #include <numbers>
-#include <stop_token>
 
-#include "common/error.hpp"
 #include "common/units.hpp"
 #include "daq/mock_tunnel.hpp"
+#include "tests/daq/mock_rig.hpp"
 
 namespace tl::daq {
 namespace {
-
-const Load6 kLoad = (Load6() << 10.0, -5.0, 20.0, 0.5, -0.8, 0.3).finished();
-
-// A rig with only Gaussian noise and quantization: no drift, no hum, no shaft, no window.
-MockConfig quiet_rig(int bits = 12) {
-  MockConfig c;
-  c.seed = 42;
-  c.bits = bits;
-  c.drift_v_per_s.setZero();
-  c.hum_v = 0.0;
-  c.pressure_coefficient = 0.0;
-  c.window_a = c.window_b = c.window_c = 0.0;
-  return c;
-}
-
-// The tolerance on a mean of N samples: 5 σ/√N for the noise (a 5-sigma bound: false alarms one
-// in 1.7 million per channel) plus half an LSB for quantization, which the noise does not fully
-// dither away when σ is comparable with one LSB.
-double mean_tolerance(double sigma, std::size_t n, int bits, double span = 20.0) {
-  const double lsb = span / (std::pow(2.0, bits) - 1.0);
-  return 5.0 * sigma / std::sqrt(static_cast<double>(n)) + 0.5 * lsb;
-}
-
-Load6 expected_volts(const MockConfig& c, const Load6& f) {
-  return c.c_true.fullPivLu().solve(f) + c.zero_offset_v;
-}
 
 TEST(MockTunnel, MeanVoltsAreTrueCalibrationInverseTimesLoadPlusOffsets) {
   for (const int bits : {12, 16}) {
@@ -167,18 +138,6 @@ TEST(MockTunnel, RpmRunsTheTunnelAtTheCalibratedSpeed) {
   EXPECT_FALSE(mock.state().running);
 }
 
-TEST(MockTunnel, DefaultConfigurationOnASmallerBoardIsRefusedNotOverrun) {
-  MockConfig cfg;
-  cfg.n_channels = 4;  // fewer than the six load cells the default configuration reads
-  MockTunnel mock(cfg);
-  try {
-    mock.acquire();
-    FAIL();
-  } catch (const tl::InputError& e) {
-    EXPECT_EQ(e.field(), "channels");
-  }
-}
-
 TEST(MockTunnel, ManometerReadsShaftPressureOverRhoGWithItsNoise) {
   MockConfig cfg;
   cfg.manometer_noise_m = 2e-3;
@@ -200,222 +159,6 @@ TEST(MockTunnel, ManometerReadsShaftPressureOverRhoGWithItsNoise) {
   }
   EXPECT_NEAR(sum / n, want, 5.0 * 2e-3 / std::sqrt(n));  // 5-sigma bound on the mean
   EXPECT_NEAR(std::sqrt(sq / n), 2e-3, 0.2 * 2e-3);       // σ of σ at n = 400 is 3.5 %
-}
-
-TEST(MockTunnel, DriftShowsAsTheDriftRateTimesTheMeanSampleTime) {
-  MockConfig cfg = quiet_rig(16);
-  cfg.drift_v_per_s = Load6::Constant(1e-3);  // exaggerated: 1 mV/s
-  MockTunnel mock(cfg, [](const TunnelState&) { return kLoad; });
-  mock.advance(100.0);  // a hundred seconds after the zero reading
-  mock.configure({});
-  const Point p = mock.acquire();
-  const Load6 base = expected_volts(cfg, kLoad);
-  for (int k = 0; k < 6; ++k) {
-    // Sample s of channel k is taken at 100 + s/100 + k·10 µs: the mean time is 100 + 2.495 s.
-    const double t_mean = 100.0 + 499.0 / 2.0 / 100.0 + k * cfg.convert_interval_s;
-    EXPECT_NEAR(p.stats[k].mean_v, base[k] + 1e-3 * t_mean,
-                mean_tolerance(cfg.noise_v[k], 500, 16));
-  }
-  EXPECT_DOUBLE_EQ(mock.time_s(), 105.0);
-}
-
-TEST(MockTunnel, SixtyHertzHumAliasesAt100HzAndAveragesOutOverWholeAliasPeriods) {
-  MockConfig cfg = quiet_rig(24);  // 24 bits: quantization (1.2 µV) far below the 1 mV hum
-  cfg.noise_v.setZero();
-  cfg.hum_v = 1e-3;
-  cfg.hum_hz = 60.0;
-  MockTunnel mock(cfg, [](const TunnelState&) { return kLoad; });
-  mock.configure({});
-  const Point p = mock.acquire();
-  const Load6 want = expected_volts(cfg, kLoad);
-  const double lsb = 20.0 / (std::pow(2.0, 24) - 1.0);
-  for (int k = 0; k < 6; ++k) {
-    // 60 Hz sampled at 100 Hz repeats every 5 scans (alias at 40 Hz): 500 scans hold 100 whole
-    // alias periods, so the mean is the true value to within quantization.
-    EXPECT_NEAR(p.stats[k].mean_v, want[k], lsb);
-    // A sine's RMS is amplitude/√2, whatever the phase, when sampled at 5 evenly spaced phases
-    // (times √(N/(N−1)) for the sample std). Quantization errors of at most half an LSB, repeated
-    // with the same five phases, can move it by up to half an LSB.
-    EXPECT_NEAR(p.stats[k].std_v, 1e-3 / std::sqrt(2.0) * std::sqrt(500.0 / 499.0), 0.5 * lsb);
-    // The alias period: every fifth sample repeats.
-    EXPECT_NEAR(p.volts_at(12, k), p.volts_at(17, k), 2 * lsb);
-  }
-}
-
-TEST(MockTunnel, FiftyHertzHumAt100HzAlternatesScanToScan) {
-  MockConfig cfg = quiet_rig(20);
-  cfg.noise_v.setZero();
-  cfg.hum_v = 1e-3;
-  cfg.hum_hz = 50.0;
-  MockTunnel mock(cfg, [](const TunnelState&) { return kLoad; });
-  AcquisitionConfig a;
-  a.scans = 100;
-  mock.configure(a);
-  const Point p = mock.acquire();
-  const double lsb = 20.0 / (std::pow(2.0, 20) - 1.0);
-  for (int k = 0; k < 6; ++k) {
-    const double m = p.stats[k].mean_v;
-    // Nyquist exactly: sin(π s + φ) = (−1)^s sin φ; deviations alternate in sign.
-    EXPECT_NEAR(p.volts_at(10, k) - m, -(p.volts_at(11, k) - m), 3 * lsb);
-  }
-}
-
-TEST(MockTunnel, SpareChannelsReadNoiseAroundZero) {
-  const MockConfig cfg = quiet_rig(16);
-  MockTunnel mock(cfg, [](const TunnelState&) { return kLoad; });
-  AcquisitionConfig a;
-  a.channels = {0, 1, 2, 3, 4, 5, 6, 7};
-  mock.configure(a);
-  const Point p = mock.acquire();
-  ASSERT_EQ(p.stats.size(), 8u);
-  EXPECT_NEAR(p.stats[6].mean_v, 0.0, mean_tolerance(cfg.spare_noise_v, 500, 16));
-  EXPECT_NEAR(p.stats[7].mean_v, 0.0, mean_tolerance(cfg.spare_noise_v, 500, 16));
-}
-
-TEST(MockTunnel, VanishingAfterKScansIsDeviceGoneAndReopenWorks) {
-  MockConfig cfg = quiet_rig();
-  cfg.faults.vanish_after_scans = 700;
-  MockTunnel mock(cfg);
-  mock.configure({});
-  const Point first = mock.acquire();  // scans 0-499: fine
-  EXPECT_EQ(first.scans, 500u);
-  try {
-    mock.acquire();  // dies at scan 700, i.e. scan 201 of the second point
-    FAIL() << "expected DeviceGone";
-  } catch (const AcquisitionError& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::DeviceGone);
-    EXPECT_NE(e.operation().find("scan 201 of 500"), std::string::npos);
-  }
-  EXPECT_FALSE(mock.is_open());
-  EXPECT_EQ(first.scans, 500u);        // the point recorded before is untouched
-  const Point again = mock.acquire();  // reopened: the count starts again
-  EXPECT_EQ(again.scans, 500u);
-}
-
-TEST(MockTunnel, StuckChannelReadsAConstant) {
-  MockConfig cfg;
-  cfg.faults.stuck_channel = 2;
-  cfg.faults.stuck_volts = 1.234;
-  MockTunnel mock(cfg);
-  mock.configure({});
-  const Point p = mock.acquire();
-  // Zero but for the rounding of the mean (sum/N of 500 equal values): ~1e-15 V.
-  EXPECT_LT(p.stats[2].std_v, 1e-12);
-  EXPECT_NEAR(p.stats[2].mean_v, 1.234, 0.5 * 20.0 / 4095.0);
-  EXPECT_GT(p.stats[1].std_v, 0.0);
-}
-
-TEST(MockTunnel, SaturatedChannelIsFlaggedNotHidden) {
-  MockConfig cfg;
-  cfg.faults.saturated_channel = 4;
-  MockTunnel mock(cfg);
-  mock.configure({});
-  const Point p = mock.acquire();
-  EXPECT_EQ(p.stats[4].out_of_range, 500u);
-  EXPECT_EQ(p.stats[4].max_v, 10.0);
-  EXPECT_EQ(p.out_of_range(), 500u);
-}
-
-TEST(MockTunnel, LoadBeyondFullScaleSaturatesOnlyThatCell) {
-  MockConfig cfg = quiet_rig();
-  MockTunnel mock(cfg, [](const TunnelState&) {
-    Load6 f = Load6::Zero();
-    f[0] = 2000.0;  // Fx: 2000 N / 60 N/V ≈ 33 V on cell 3 (channel 2), far beyond ±10 V
-    return f;
-  });
-  mock.configure({});
-  const Point p = mock.acquire();
-  EXPECT_EQ(p.stats[2].out_of_range, 500u);
-  EXPECT_EQ(p.stats[2].mean_v, 10.0);
-}
-
-TEST(MockTunnel, AbsentMockFailsToOpenWithNoDevice) {
-  MockConfig cfg;
-  cfg.faults.absent = true;
-  MockTunnel mock(cfg);
-  try {
-    mock.open();
-    FAIL();
-  } catch (const AcquisitionError& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::NoDevice);
-  }
-  mock.set_faults({});
-  EXPECT_NO_THROW(mock.open());
-}
-
-TEST(MockTunnel, StopRequestCancelsThePoint) {
-  MockTunnel mock;
-  mock.configure({});
-  std::stop_source stop;
-  std::size_t reports = 0;
-  try {
-    mock.acquire(stop.get_token(), [&](const Progress& pr) {
-      ++reports;
-      if (pr.scans_done >= 100) stop.request_stop();
-    });
-    FAIL();
-  } catch (const AcquisitionError& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Cancelled);
-  }
-  EXPECT_GE(reports, 20u);        // every 5 scans at 100 Hz, up to scan 100
-  EXPECT_LT(mock.time_s(), 5.0);  // stopped before the end
-}
-
-TEST(MockTunnel, ProgressCountsUpToTheTotalWithTheLatestScan) {
-  MockTunnel mock(quiet_rig(), [](const TunnelState&) { return kLoad; });
-  mock.configure({});
-  std::vector<std::size_t> done;
-  std::vector<double> last_fz_cell;
-  const Point p = mock.acquire({}, [&](const Progress& pr) {
-    done.push_back(pr.scans_done);
-    EXPECT_EQ(pr.scans_total, 500u);
-    ASSERT_EQ(pr.last_scan_v.size(), 6u);
-    last_fz_cell.push_back(pr.last_scan_v[3]);
-  });
-  ASSERT_FALSE(done.empty());
-  EXPECT_EQ(done.back(), 500u);
-  EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
-  EXPECT_EQ(last_fz_cell.back(), p.volts_at(499, 3));
-}
-
-TEST(MockTunnel, RealtimePacesAtTheScanRate) {
-  MockConfig cfg;
-  cfg.realtime = true;
-  MockTunnel mock(cfg);
-  AcquisitionConfig a;
-  a.scans = 20;
-  a.rate_hz = 200.0;
-  mock.configure(a);
-  const auto t0 = std::chrono::steady_clock::now();
-  mock.acquire();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_GE(wall, 0.099);  // 20 scans at 200 Hz: 100 ms, less scheduling slack of 1 ms
-}
-
-TEST(MockTunnel, ConfigurationBeyondTheBoardIsAnInputError) {
-  MockTunnel mock;
-  AcquisitionConfig a;
-  a.channels = {0, 8};
-  EXPECT_THROW(mock.configure(a), tl::InputError);
-  a.channels = {0, 1, 2, 3, 4, 5};
-  a.rate_hz = 20000.0;  // six channels at 10 µs each allow at most 16.7 kHz
-  try {
-    mock.configure(a);
-    FAIL();
-  } catch (const tl::InputError& e) {
-    EXPECT_EQ(e.field(), "rate_hz");
-  }
-}
-
-TEST(MockTunnel, BadMockConfigurationIsAnInputErrorNamingTheField) {
-  MockConfig c;
-  c.c_true.setZero();
-  try {
-    MockTunnel m(c);
-    FAIL();
-  } catch (const tl::InputError& e) {
-    EXPECT_EQ(e.field(), "mock.c_true");
-  }
 }
 
 }  // namespace
