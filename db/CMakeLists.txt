@@ -12,6 +12,7 @@ add_library(tl_db STATIC
   hashes.cpp
   sql_values.cpp
   store.cpp
+  store_runs.cpp
   utc_time.cpp)
 target_link_libraries(tl_db PUBLIC tl_common SQLiteCpp sqlite3 nlohmann_json::nlohmann_json
   PRIVATE OpenSSL::Crypto)

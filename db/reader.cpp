@@ -1,11 +1,9 @@
 #include "db/reader.hpp"
 
-#include <SQLiteCpp/Transaction.h>
-
 #include "common/error.hpp"
 #include "db/queries.hpp"
 #include "db/schema.hpp"
-#include "db/sql_values.hpp"
+#include "db/transaction.hpp"
 
 namespace tl::db {
 namespace {
@@ -17,20 +15,6 @@ OpenOptions read_only_options() {
   // when a connection recovers the WAL index after a crash.
   options.busy_timeout_ms = 2000;
   return options;
-}
-
-// One short read transaction: SQLite pins one snapshot of the WAL at the first SELECT and
-// releases it at COMMIT, so the body sees one instant and holds nothing afterwards.
-template <typename F>
-auto in_snapshot(Database& db, const std::string& doing, F&& body) {
-  try {
-    SQLite::Transaction transaction(db.sql(), SQLite::TransactionBehavior::DEFERRED);
-    auto result = body(db.sql());
-    transaction.commit();
-    return result;
-  } catch (const std::exception& e) {
-    throw_storage_error(db.path(), doing, e);
-  }
 }
 
 }  // namespace

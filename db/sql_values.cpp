@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/version.hpp"
+#include "db/utc_time.hpp"
 
 namespace tl::db {
 
@@ -28,6 +30,11 @@ void bind_optional_id(SQLite::Statement& statement, int index, const std::option
 std::optional<Id> get_optional_id(const SQLite::Column& column) {
   if (column.isNull()) return std::nullopt;
   return column.getInt64();
+}
+
+std::string or_now(const std::string& utc) { return utc.empty() ? utc_now_iso8601() : utc; }
+std::string or_version(const std::string& version) {
+  return version.empty() ? tl::kVersion : version;
 }
 
 void throw_storage_error(const std::filesystem::path& file, const std::string& doing,

@@ -1,0 +1,260 @@
+// The recorder's store: runs, their points with the raw scans, and the points' reductions, as
+// recorded and as reprocessed.
+#include <SQLiteCpp/Statement.h>
+
+#include "common/error.hpp"
+#include "db/queries.hpp"
+#include "db/raw_blob.hpp"
+#include "db/sql_values.hpp"
+#include "db/store.hpp"
+#include "db/transaction.hpp"
+#include "db/utc_time.hpp"
+
+namespace tl::db {
+namespace {
+
+using SQLite::Statement;
+
+void insert_fit_links(SQLite::Database& sql, const char* insert, Id owner,
+                      const std::vector<Id>& fits) {
+  Statement s(sql, insert);
+  for (Id fit : fits) {
+    s.bind(1, i64(owner));
+    s.bind(2, i64(fit));
+    s.exec();
+    s.reset();
+  }
+}
+
+Id insert_reduction(SQLite::Database& sql, const ReductionRecord& r, bool make_current) {
+  if (make_current) {
+    Statement old(sql,
+                  "UPDATE reductions SET is_current = 0 WHERE point_id = ? AND is_current = 1");
+    old.bind(1, i64(r.point_id));
+    old.exec();
+  }
+  Statement s(sql,
+              "INSERT INTO reductions (point_id, calibration_id, zero_point_id, fx, fy, fz, mx, "
+              "my, mz, u_fx, u_fy, u_fz, u_mx, u_my, u_mz, speed_mps, density_kgm3, cs, u_cs, "
+              "cx, u_cx, cy, u_cy, cz, u_cz, cm, u_cm, created_utc, program_version, is_current, "
+              "notes) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+              "?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  int k = 1;
+  s.bind(k++, i64(r.point_id));
+  bind_optional_id(s, k++, r.calibration_id);
+  bind_optional_id(s, k++, r.zero_point_id);
+  for (int i = 0; i < 6; ++i) bind_real(s, k++, r.loads(i));
+  for (int i = 0; i < 6; ++i) bind_real(s, k++, r.u_loads(i));
+  for (double v : {r.speed_mps, r.density_kgm3, r.cs, r.u_cs, r.cx, r.u_cx, r.cy, r.u_cy, r.cz,
+                   r.u_cz, r.cm, r.u_cm})
+    bind_real(s, k++, v);
+  s.bind(k++, or_now(r.created_utc));
+  s.bind(k++, or_version(r.program_version));
+  s.bind(k++, make_current ? 1 : 0);
+  s.bind(k++, r.notes);
+  s.exec();
+  const Id id = sql.getLastInsertRowid();
+  insert_fit_links(sql, "INSERT INTO reduction_fits (reduction_id, fit_id) VALUES (?, ?)", id,
+                   r.fit_ids);
+  return id;
+}
+
+// What makes a point reprocessable: the raw scans and the per-channel conversion must agree.
+void validate_point(const PointRecord& p) {
+  const std::string who =
+      "point " + std::to_string(p.sequence) + " of run " + std::to_string(p.run_id);
+  const auto& r = p.raw;
+  if (p.sequence < 1) throw tl::StorageError(who + ": sequence numbers start at 1");
+  if (r.channels < 1 || r.scans < 1)
+    throw tl::StorageError(who + ": raw scans need at least one channel and one scan (got " +
+                           std::to_string(r.channels) + " channels, " + std::to_string(r.scans) +
+                           " scans)");
+  const auto expected = static_cast<std::size_t>(r.channels) * static_cast<std::size_t>(r.scans);
+  if (r.counts.size() != expected)
+    throw tl::StorageError(who + ": raw scans hold " + std::to_string(r.counts.size()) +
+                           " counts, expected channels x scans = " + std::to_string(expected));
+  const auto n = static_cast<std::size_t>(r.channels);
+  if (p.mean_v.size() != n || p.std_v.size() != n || r.volts_per_count.size() != n ||
+      r.volts_offset.size() != n)
+    throw tl::StorageError(who +
+                           ": mean, std, volts_per_count and volts_offset need one value "
+                           "per channel (" +
+                           std::to_string(n) + ")");
+}
+
+}  // namespace
+
+Id Store::begin_run(RunRecord r) {
+  return in_write(db_, "starting a run", [&](SQLite::Database& sql) -> Id {
+    Statement s(sql,
+                "INSERT INTO runs (vehicle_id, calibration_id, operator_name, notes, started_utc, "
+                "finished_utc, configuration_json, device, program_version, status) "
+                "VALUES (?, ?, ?, ?, ?, '', ?, ?, ?, 'open')");
+    s.bind(1, i64(r.vehicle_id));
+    bind_optional_id(s, 2, r.calibration_id);
+    s.bind(3, r.operator_name);
+    s.bind(4, r.notes);
+    s.bind(5, or_now(r.started_utc));
+    s.bind(6, r.configuration_json.empty() ? "{}" : r.configuration_json);
+    s.bind(7, r.device);
+    s.bind(8, or_version(r.program_version));
+    s.exec();
+    const Id id = sql.getLastInsertRowid();
+    insert_fit_links(sql, "INSERT INTO run_fits (run_id, fit_id) VALUES (?, ?)", id, r.fit_ids);
+    return id;
+  });
+}
+
+void Store::finish_run(Id run_id, RunStatus status, const std::string& notes_to_append) {
+  const std::string doing = "finishing run " + std::to_string(run_id);
+  if (status == RunStatus::Open)
+    throw tl::StorageError(db_.path().string() + ": " + doing +
+                           ": a run finishes as complete or aborted");
+  in_write(db_, doing, [&](SQLite::Database& sql) {
+    Statement s(sql,
+                "UPDATE runs SET status = ?, finished_utc = ?, "
+                "notes = CASE WHEN ? = '' THEN notes WHEN notes = '' THEN ? "
+                "ELSE notes || char(10) || ? END WHERE id = ?");
+    s.bind(1, std::string(to_string(status)));
+    s.bind(2, utc_now_iso8601());
+    for (int k = 3; k <= 5; ++k) s.bind(k, notes_to_append);
+    s.bind(6, i64(run_id));
+    if (s.exec() != 1) throw tl::StorageError("there is no run " + std::to_string(run_id));
+    return 0;
+  });
+}
+
+std::optional<RunRecord> Store::run(Id id) {
+  return in_snapshot(db_, "reading run " + std::to_string(id),
+                     [&](SQLite::Database& sql) { return queries::run(sql, id); });
+}
+
+std::vector<RunRecord> Store::runs() {
+  return in_snapshot(db_, "reading the runs",
+                     [&](SQLite::Database& sql) { return queries::runs(sql); });
+}
+
+Id Store::add_point(PointRecord p, std::optional<ReductionRecord> reduction) {
+  const std::string doing =
+      "storing point " + std::to_string(p.sequence) + " of run " + std::to_string(p.run_id);
+  try {
+    validate_point(p);
+  } catch (const std::exception& e) {
+    throw_storage_error(db_.path(), doing, e);
+  }
+  const std::string blob = encode_counts(p.raw.counts);
+  return in_write(db_, doing, [&](SQLite::Database& sql) -> Id {
+    Statement s(sql,
+                "INSERT INTO points (run_id, sequence, kind, speed_mps, rpm, manometer_h_m, "
+                "manometer_h0_m, height_m, pitch_rad, gap_over_d, acquired_utc, notes, "
+                "channel_count, scan_count, raw) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    s.bind(1, i64(p.run_id));
+    s.bind(2, p.sequence);
+    s.bind(3, std::string(to_string(p.kind)));
+    int k = 4;
+    for (double v : {p.speed_mps, p.rpm, p.manometer_h_m, p.manometer_h0_m, p.height_m, p.pitch_rad,
+                     p.gap_over_d})
+      bind_real(s, k++, v);
+    s.bind(11, or_now(p.acquired_utc));
+    s.bind(12, p.notes);
+    s.bind(13, p.raw.channels);
+    s.bind(14, p.raw.scans);
+    s.bindNoCopy(15, blob.data(), static_cast<int>(blob.size()));
+    s.exec();
+    const Id id = sql.getLastInsertRowid();
+    Statement c(sql,
+                "INSERT INTO point_channels (point_id, channel, mean_v, std_v, volts_per_count, "
+                "volts_offset) VALUES (?, ?, ?, ?, ?, ?)");
+    for (int ch = 0; ch < p.raw.channels; ++ch) {
+      const auto i = static_cast<std::size_t>(ch);
+      c.bind(1, i64(id));
+      c.bind(2, ch);
+      bind_real(c, 3, p.mean_v[i]);
+      bind_real(c, 4, p.std_v[i]);
+      bind_real(c, 5, p.raw.volts_per_count[i]);
+      bind_real(c, 6, p.raw.volts_offset[i]);
+      c.exec();
+      c.reset();
+    }
+    if (reduction) {
+      reduction->point_id = id;
+      insert_reduction(sql, *reduction, true);
+    }
+    return id;
+  });
+}
+
+std::vector<PointRecord> Store::points(Id run_id, bool with_raw) {
+  return in_snapshot(db_, "reading the points of run " + std::to_string(run_id),
+                     [&](SQLite::Database& sql) { return queries::points(sql, run_id, with_raw); });
+}
+
+std::optional<PointRecord> Store::point(Id point_id, bool with_raw) {
+  return in_snapshot(db_, "reading point " + std::to_string(point_id), [&](SQLite::Database& sql) {
+    return queries::point(sql, point_id, with_raw);
+  });
+}
+
+std::vector<Id> Store::add_reductions(std::span<const ReductionRecord> reductions,
+                                      bool make_current) {
+  return in_write(db_, "storing " + std::to_string(reductions.size()) + " reductions",
+                  [&](SQLite::Database& sql) {
+                    std::vector<Id> ids;
+                    ids.reserve(reductions.size());
+                    for (const auto& r : reductions)
+                      ids.push_back(insert_reduction(sql, r, make_current));
+                    return ids;
+                  });
+}
+
+ReprocessPlan Store::reprocess_plan(Id run_id, Id calibration_id, std::vector<Id> fit_ids) {
+  return in_snapshot(
+      db_, "reading run " + std::to_string(run_id) + " for reprocessing",
+      [&](SQLite::Database& sql) {
+        ReprocessPlan plan;
+        auto run = queries::run(sql, run_id);
+        if (!run) throw tl::StorageError("there is no run " + std::to_string(run_id));
+        plan.run = std::move(*run);
+        auto vehicle = queries::vehicle(sql, plan.run.vehicle_id);
+        if (!vehicle) throw tl::StorageError("the run's vehicle is missing");
+        plan.vehicle = std::move(*vehicle);
+        auto calibration = queries::calibration(sql, calibration_id);
+        if (!calibration)
+          throw tl::StorageError("there is no calibration " + std::to_string(calibration_id));
+        plan.calibration = std::move(*calibration);
+        for (Id fit_id : fit_ids.empty() ? plan.run.fit_ids : fit_ids) {
+          auto fit = queries::fit(sql, fit_id);
+          if (!fit) throw tl::StorageError("there is no correction fit " + std::to_string(fit_id));
+          plan.fits.push_back(std::move(*fit));
+        }
+        std::optional<PointRecord> last_zero;
+        for (auto& p : queries::points(sql, run_id, true)) {
+          if (p.kind == PointKind::Zero) {
+            last_zero = std::move(p);
+          } else if (p.kind == PointKind::Measurement) {
+            auto current = queries::current_reduction(sql, p.id);
+            plan.points.push_back({std::move(p), last_zero, std::move(current)});
+          }
+        }
+        return plan;
+      });
+}
+
+std::optional<ReductionRecord> Store::current_reduction(Id point_id) {
+  return in_snapshot(
+      db_, "reading the reduction of point " + std::to_string(point_id),
+      [&](SQLite::Database& sql) { return queries::current_reduction(sql, point_id); });
+}
+
+std::vector<ReductionRecord> Store::reductions(Id point_id) {
+  return in_snapshot(db_, "reading the reductions of point " + std::to_string(point_id),
+                     [&](SQLite::Database& sql) { return queries::reductions(sql, point_id); });
+}
+
+std::vector<PointWithReduction> Store::reduced_points(Id run_id) {
+  return in_snapshot(db_, "reading the points of run " + std::to_string(run_id),
+                     [&](SQLite::Database& sql) { return queries::reduced_points(sql, run_id); });
+}
+
+}  // namespace tl::db
