@@ -90,4 +90,8 @@ std::vector<unsigned> parse_channels(std::string_view text) {
   return out;
 }
 
+std::size_t progress_interval(double rate_hz) {
+  return std::max<std::size_t>(1, static_cast<std::size_t>(rate_hz / 20.0));
+}
+
 }  // namespace tl::daq

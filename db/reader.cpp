@@ -1,11 +1,9 @@
 #include "db/reader.hpp"
 
-#include <SQLiteCpp/Transaction.h>
-
 #include "common/error.hpp"
 #include "db/queries.hpp"
 #include "db/schema.hpp"
-#include "db/sql_values.hpp"
+#include "db/transaction.hpp"
 
 namespace tl::db {
 namespace {
@@ -17,20 +15,6 @@ OpenOptions read_only_options() {
   // when a connection recovers the WAL index after a crash.
   options.busy_timeout_ms = 2000;
   return options;
-}
-
-// One short read transaction: SQLite pins one snapshot of the WAL at the first SELECT and
-// releases it at COMMIT, so the body sees one instant and holds nothing afterwards.
-template <typename F>
-auto in_snapshot(Database& db, const std::string& doing, F&& body) {
-  try {
-    SQLite::Transaction transaction(db.sql(), SQLite::TransactionBehavior::DEFERRED);
-    auto result = body(db.sql());
-    transaction.commit();
-    return result;
-  } catch (const std::exception& e) {
-    throw_storage_error(db.path(), doing, e);
-  }
 }
 
 }  // namespace
@@ -84,7 +68,7 @@ std::vector<PredictionRecord> Reader::predictions(const std::string& vehicle_sha
   });
 }
 
-std::vector<ReducedPoint> Reader::points_after(Id run_id, int after_sequence) {
+std::vector<PointWithReduction> Reader::points_after(Id run_id, int after_sequence) {
   return in_snapshot(
       db_, "reading the points of run " + std::to_string(run_id),
       [&](SQLite::Database& sql) { return queries::reduced_points(sql, run_id, after_sequence); });

@@ -68,7 +68,7 @@ SessionResult run_session(const SessionRequest& request, const Observer& observe
 
   daq::DeviceOptions options;
   options.mock = consistent_mock_config(h.mock, h.rig);
-  options.mock.realtime = request.realtime_mock;
+  if (request.realtime_mock) options.mock.realtime = *request.realtime_mock;
   const std::unique_ptr<daq::Device> device = daq::make_device(h.device, options);
   auto* mock = dynamic_cast<daq::MockTunnel*>(device.get());
   if (started)

@@ -22,7 +22,8 @@ struct SessionRequest {
   std::string device;              // overrides the script's [session] device when not empty
   std::optional<std::uint64_t> seed;  // overrides the mock tunnel's [rig.mock] seed
   std::optional<bool> interactive;    // overrides the script's: wait for the operator at prompts
-  bool realtime_mock = false;         // pace the mock tunnel at the scan rate (a live view)
+  // Overrides the rig's [rig.mock] realtime: pace the mock tunnel at the scan rate (a live view).
+  std::optional<bool> realtime_mock;
 };
 
 struct SessionResult {

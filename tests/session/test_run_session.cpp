@@ -2,6 +2,7 @@
 // device it announces, and no new database left behind by a session refused before it stored.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 
 #include "common/error.hpp"
@@ -75,6 +76,36 @@ TEST_F(RunSession, AStopRequestedBeforeTheStartStoresNothingOfTheCalibration) {
   EXPECT_FALSE(r.outcome.complete);
   EXPECT_FALSE(r.calibration);
   EXPECT_EQ(open_store().calibrations().size(), 0u);
+}
+
+// The command line leaves the rig's pacing alone: a rig that asks for a real-time mock gets one
+// (the kill test of tests/e2e relies on it). Only a lower bound on the time is asserted: a
+// loaded machine makes it longer, never shorter.
+TEST_F(RunSession, TheRigsRealTimeMockIsKept) {
+  std::ofstream(dir / "rig.toml") << "[rig]\n[rig.mock]\nrealtime = true\n";
+  std::ofstream(dir / "cal.toml") << "[session]\nkind = \"calibration\"\nrig = \"rig.toml\"\n"
+                                     "samples = 40\nrate_hz = 100\n"
+                                     "[calibration]\nschedule = \"" TL_SOURCE_DIR
+                                     "/examples/calibration/table-5.2.toml\"\n";
+  SessionRequest request;
+  request.script = dir / "cal.toml";
+  request.database = dir / "t.db";
+  std::stop_source stop;
+  int points = 0;
+  Observer obs;
+  // Paced at 100 Hz, 40 scans take 0.4 s: stop after the first case, long before the 27th.
+  obs.point_done = [&](const PointReport&) {
+    if (++points == 1) stop.request_stop();
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const SessionResult paced = run_session(request, obs, stop.get_token());
+  const double paced_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(paced.outcome.complete);
+  // The zero reading and one case, each 40 scans at 100 Hz: at least 0.8 s when paced; an
+  // unpaced mock takes milliseconds.
+  EXPECT_GE(paced_s, 0.75);
+
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 }  // namespace
 
-RunFigureInput run_input(const db::RunRecord& run, const std::vector<db::ReducedPoint>& points) {
+RunFigureInput run_input(const db::RunRecord& run, const std::vector<db::PointWithReduction>& points) {
   RunFigureInput in;
   in.run_id = run.id;
   in.date = run.started_utc.substr(0, 10);
