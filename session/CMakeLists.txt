@@ -7,6 +7,7 @@ add_library(tl_session STATIC
   measurement_session.cpp
   mock_loads.cpp
   point_reduction.cpp
+  prediction_curves.cpp
   predictor.cpp
   records.cpp
   reprocess.cpp

@@ -3,7 +3,6 @@
 // reading; each point acquired, reduced and stored in its own transaction; then the curves.
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "calibration/reduction.hpp"
 #include "common/error.hpp"
@@ -13,6 +12,7 @@
 #include "common/number_format.hpp"
 #include "session/mock_loads.hpp"
 #include "session/point_reduction.hpp"
+#include "session/prediction_curves.hpp"
 #include "session/records.hpp"
 #include "session/run_configuration.hpp"
 #include "session/session_context.hpp"
@@ -127,45 +127,6 @@ db::Id store_vehicle(db::Store& store, const model::Vehicle& vehicle, const RunS
   rec.frontal_area_m2 = predictor.reference().frontal_area;
   rec.length_m = predictor.reference().length;
   return store.add_vehicle(rec);
-}
-
-// The predicted curve of every pitch angle of a run, between its smallest and largest measured
-// gap/D (the measured configurations are predicted already): computed after the points, reused
-// when already stored, stopped between two predictions on request. A failed prediction is
-// reported and the curve left short; it never costs the run its points.
-void add_prediction_curves(const RunScript& script, const Predictor& predictor,
-                           const std::string& sha, db::Store& store, const Observer& observer,
-                           const std::stop_token& stop) {
-  std::map<double, std::pair<double, double>> range;  // pitch (deg) -> smallest, largest gap/D
-  for (const auto& p : script.points) {
-    auto [it, fresh] = range.try_emplace(p.pitch_deg, p.gap_over_d, p.gap_over_d);
-    if (!fresh)
-      it->second = {std::min(it->second.first, p.gap_over_d),
-                    std::max(it->second.second, p.gap_over_d)};
-  }
-  const int nt = predictor.vehicle().nt, nx = predictor.vehicle().nx;
-  for (const auto& [pitch_deg, gaps] : range) {
-    const auto curve = prediction_curve_gaps(gaps.first, gaps.second, script.prediction_curve);
-    if (curve.empty()) continue;
-    int computed = 0;
-    for (double g : curve) {
-      if (stop.stop_requested()) return;
-      const db::PredictionKey key{sha, nt, nx, g, pitch_deg * kDeg, tl::kVersion};
-      if (store.find_prediction(key)) continue;
-      try {
-        store.add_prediction(prediction_record(predictor.predict(g, pitch_deg * kDeg), sha));
-        ++computed;
-      } catch (const std::exception& e) {
-        observer.say("prediction curve at pitch " + format_fixed(pitch_deg, 1) +
-                     " deg stops at gap/D " + format_fixed(g, 3) + ": " + e.what());
-        break;
-      }
-    }
-    if (computed > 0)
-      observer.say("prediction curve at pitch " + format_fixed(pitch_deg, 1) +
-                   " deg: " + std::to_string(computed) + " more configurations between gap/D " +
-                   format_fixed(gaps.first, 3) + " and " + format_fixed(gaps.second, 3));
-  }
 }
 
 // Once the run is over the model is no longer in this run's positions: the mock must not go on

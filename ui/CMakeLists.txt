@@ -21,6 +21,7 @@ add_library(tl_ui STATIC
   windows/database_browser.cpp
   windows/device_bar.cpp
   windows/main_window.cpp
+  windows/main_window_layout.cpp
   windows/point_acquirer.cpp
   windows/point_table_model.cpp
   windows/run_view.cpp
