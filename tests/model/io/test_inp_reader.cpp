@@ -10,6 +10,7 @@
 #include "common/units.hpp"
 #include "model/io/inp_reader.hpp"
 #include "model/io/list_directed.hpp"
+#include "tests/support/expect.hpp"
 
 using namespace tl::model;
 namespace fs = std::filesystem;
@@ -29,19 +30,11 @@ const char* kSmall =
     "0 0\n";
 
 tl::InputError error_of(const std::string& text) {
-  try {
-    parse_inp(text, "bad.inp");
-  } catch (const tl::InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for:\n" << text;
-  return tl::InputError("none");
+  return tl::test::error_of([&] { parse_inp(text, "bad.inp"); }, text);
 }
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return s.replace(at, from.size(), to);
+std::string replace(const std::string& s, const std::string& from, const std::string& to) {
+  return tl::test::replace_once(s, from, to);
 }
 
 }  // namespace

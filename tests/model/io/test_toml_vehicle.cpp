@@ -11,6 +11,7 @@
 #include "model/geometry/panelizer.hpp"
 #include "model/io/toml_vehicle.hpp"
 #include "model/io/vehicle_file.hpp"
+#include "tests/support/expect.hpp"
 
 using namespace tl::model;
 
@@ -31,19 +32,11 @@ along = 10
 )";
 
 tl::InputError error_of(const std::string& text) {
-  try {
-    parse_toml_vehicle(text, "bad.toml");
-  } catch (const tl::InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for:\n" << text;
-  return tl::InputError("none");
+  return tl::test::error_of([&] { parse_toml_vehicle(text, "bad.toml"); }, text);
 }
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return s.replace(at, from.size(), to);
+std::string replace(const std::string& s, const std::string& from, const std::string& to) {
+  return tl::test::replace_once(s, from, to);
 }
 
 }  // namespace
