@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -12,6 +13,14 @@ namespace tl {
 
 // What a table shows in place of a number that is not finite.
 inline constexpr const char* kNoNumber = "\u2014";  // "—"
+
+// The shortest text that reads back as the same double (0.15, not 0.14999999999999999), for
+// tables a program reads again: what a spreadsheet shows is what the database holds.
+inline std::string format_round_trip(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 // "%.*f": `decimals` digits after the point ("0.0198", "-12.50").
 inline std::string format_fixed(double v, int decimals) {

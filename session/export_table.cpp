@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "session/run_configuration.hpp"
 
 namespace tl::session {
@@ -60,13 +61,7 @@ std::vector<ExportRow> export_rows(db::Store& store, std::optional<db::Id> run_i
 
 namespace {
 
-// The shortest text that reads back as the same double (0.15, not 0.14999999999999999): what a
-// spreadsheet shows is what the database holds.
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string shortest(double v) { return format_round_trip(v); }
 
 std::string speed_column(const SpeedUnit& unit) {
   std::string name = "speed_" + unit.name;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "common/number_format.hpp"
 
@@ -63,6 +64,20 @@ TEST(FormatNumber, FixedSignificantAndPolynomialTerms) {
   EXPECT_EQ(format_term(-0.0198, 4), "- 0.0198");
   EXPECT_EQ(format_term(0.0198, 4), "+ 0.0198");
   EXPECT_EQ(format_length(3.5 * 0.0254, "in"), "3.50 in");
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// Export tables are read back by programs: the text must give back the very same double.
+TEST(FormatRoundTrip, IsTheShortestTextThatReadsBackExactly) {
+  EXPECT_EQ(format_round_trip(0.15), "0.15");
+  EXPECT_EQ(format_round_trip(-2.5e-7), "-2.5e-07");
+  for (double v : {0.1 + 0.2, 1.0 / 3.0, 6.02214076e23, -0.16514603827873434, 5e-324})
+    EXPECT_EQ(std::strtod(format_round_trip(v).c_str(), nullptr), v) << format_round_trip(v);
 }
 
 }  // namespace
