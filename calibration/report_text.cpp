@@ -12,14 +12,18 @@
 namespace tl::calibration {
 namespace {
 
+// `text` padded on the left to `width` characters.
+std::string right_aligned(const std::string& text, int width) {
+  return text.size() < static_cast<std::size_t>(width)
+             ? std::string(static_cast<std::size_t>(width) - text.size(), ' ') + text
+             : text;
+}
+
 // Every number of both texts is written by these two, from the one number formatter.
 // `digits` significant digits, right-aligned in `width` (what an ostream prints after
 // std::setw(width) << std::setprecision(digits)).
 std::string significant(double v, int digits, int width = 0) {
-  const std::string text = format_significant(v, digits);
-  return text.size() < static_cast<std::size_t>(width)
-             ? std::string(static_cast<std::size_t>(width) - text.size(), ' ') + text
-             : text;
+  return right_aligned(format_significant(v, digits), width);
 }
 
 std::string decimals(double v, int places) { return format_fixed(v, places); }
@@ -109,7 +113,14 @@ std::string summary_text(const CalibrationFile& file, SummaryOptions options) {
   s += ":\n";
   for (int i = 0; i < 6; ++i) {
     s += "  " + load_name(i);
-    for (int j = 0; j < 6; ++j) s += "  " + decimals(r.C(i, j), 5);
+    // Standalone, in a fixed-width panel, the columns line up; among a session's output lines
+    // they stay as compact as the command line has always printed them.
+    for (int j = 0; j < 6; ++j) {
+      const std::string cell = decimals(r.C(i, j), 5);
+      const int pad = options.standalone ? 12 - static_cast<int>(cell.size()) : 2;
+      s.append(static_cast<std::size_t>(std::max(pad, 1)), ' ');
+      s += cell;
+    }
     s += "   rms residual " + decimals(r.residual_rms_percent(i), 3) + " % of max load\n";
   }
   s += options.standalone ? "Condition" : "condition";
