@@ -121,10 +121,6 @@ int main(int argc, char** argv) {
 
   if (!script.isEmpty()) {
     auto* runner = window.session_runner();
-    if (!runner) {
-      std::fprintf(stderr, "tunnellab-gui: this build has no session module.\n");
-      return 1;
-    }
     QObject::connect(runner, &tl::ui::SessionRunner::message, [offscreen](const QString& m) {
       if (offscreen) std::printf("%s\n", m.toLocal8Bit().constData());
     });

@@ -7,7 +7,7 @@
 
 namespace tl::calibration {
 
-// Wall axes (DESIGN.md, docs/calibration.md): x downstream from bow to stern, y starboard,
+// Wall axes (docs/architecture.md, docs/calibration.md): x downstream from bow to stern, y starboard,
 // z up away from the wall, the wall at z = −h, the model pivot at the origin. The mounting shaft
 // is the z axis through the pivot; the dynamometer centre is on it, a distance d behind the wall.
 //

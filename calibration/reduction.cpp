@@ -79,7 +79,7 @@ ReducedPoint reduce_point(const PointInput& in) {
   out.load_covariance = T * cov * T.transpose() + var_u * (T * dU) * (T * dU).transpose();
   out.load_sigma = out.load_covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
 
-  out.q = 0.5 * in.rho * U * U;
+  out.q = dynamic_pressure(in.rho, U);
   // Rows: Cs, Cx, Cy, Cz, Cm as linear functions of the wall-axis load, divided by q later.
   const Eigen::Matrix<double, 5, 6> B = coefficient_matrix(in.area, in.length);
   const Eigen::Matrix<double, 5, 1> k = B * out.load / out.q;

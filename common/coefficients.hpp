@@ -32,6 +32,11 @@ struct CoefficientDefinition {
 // The convention itself, in the order Cs, Cx, Cy, Cz, Cm (the rows of coefficient_matrix). Cs is
 // −Fz because the wall is below: towards it is −z. Cm is My's sign because a positive My
 // (right-handed about +y) lifts the bow (x < pivot) away from the wall.
+// q = ½ρU², the dynamic pressure every coefficient is divided by (Pa for kg/m³ and m/s).
+inline constexpr double dynamic_pressure(double density, double speed) {
+  return 0.5 * density * speed * speed;
+}
+
 inline constexpr std::array<CoefficientDefinition, 5> kCoefficientDefinitions = {{
     {&Coefficients::cs, 2, -1.0, false},
     {&Coefficients::cx, 0, 1.0, false},

@@ -16,11 +16,12 @@
 #include "session/records.hpp"
 #include "session/run_configuration.hpp"
 #include "session/session_context.hpp"
+#include "common/units.hpp"
 
 namespace tl::session {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadiansPerDegree;
 
 // Points placed by the model's height get their gap/D now that the body is known; a height that
 // puts it into the wall is refused before anything is stored.

@@ -6,6 +6,7 @@
 
 #include "calibration/dynamometer.hpp"
 #include "session/crossflow.hpp"
+#include "common/coefficients.hpp"
 
 namespace tl::session {
 
@@ -25,7 +26,7 @@ Load6 MockLoads::model_load(const daq::TunnelState& s) const {
   std::lock_guard lock(mutex_);
   for (const auto& [h, pitch, per_q] : table_) {
     if (std::abs(h - s.height_m) > 1e-9 || std::abs(pitch - s.pitch_rad) > 1e-12) continue;
-    const double q = 0.5 * rig_.water_density * s.speed_mps * s.speed_mps;
+    const double q = dynamic_pressure(rig_.water_density, s.speed_mps);
     const Load6 viscous = crossflow_load_per_q(profile_, pivot_, pitch, mock_.crossflow_drag,
                                                mock_.separation_station);
     return q * (per_q + viscous);

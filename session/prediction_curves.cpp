@@ -8,11 +8,12 @@
 #include "common/number_format.hpp"
 #include "common/version.hpp"
 #include "session/records.hpp"
+#include "common/units.hpp"
 
 namespace tl::session {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadiansPerDegree;
 
 }  // namespace
 

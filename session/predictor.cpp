@@ -66,7 +66,7 @@ PredictedLoads Predictor::predict(double gap_over_d, double pitch) const {
   out.pitch = pitch;
   out.wall_height = *mesh.wall_height();
   out.coefficients = p.coefficients;
-  const double q = 0.5 * flow.density * U * U;
+  const double q = dynamic_pressure(flow.density, U);
   out.per_q << p.force / q, p.moment / q;
   out.added_mass = p.added_mass;
   out.residual = p.residual;

@@ -7,7 +7,7 @@ Coefficients coefficients(const Eigen::Vector3d& force, const Eigen::Vector3d& m
                           double density, const Reference& reference) {
   Load6 load;
   load << force, moment;
-  const double q = 0.5 * density * speed * speed;
+  const double q = dynamic_pressure(density, speed);
   return coefficients_of(load, q, reference.frontal_area, reference.length);
 }
 

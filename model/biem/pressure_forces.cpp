@@ -1,5 +1,6 @@
 // Bernoulli pressure coefficients and the pressure integration over the panels.
 #include "model/biem/pressure_forces.hpp"
+#include "common/coefficients.hpp"
 
 namespace tl::model {
 
@@ -10,7 +11,7 @@ PressureLoads pressure_loads(const Mesh& mesh, const std::vector<Eigen::Vector3d
   out.cp.resize(n);
   out.force.setZero();
   out.moment.setZero();
-  const double q = 0.5 * density * speed * speed;
+  const double q = dynamic_pressure(density, speed);
   for (int i = 0; i < n; ++i) {
     const Panel& p = mesh.panel(i);
     out.cp(i) = 1.0 - velocity[i].squaredNorm() / (speed * speed);

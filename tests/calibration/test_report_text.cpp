@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "calibration/report_text.hpp"
 #include "tests/calibration/synthetic.hpp"
@@ -22,6 +26,23 @@ std::string c_rows(const std::string& s) {
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
+// The rows' words: the same numbers and labels, whatever the spacing between them.
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  return {std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+}
+
+// Where the first number of each row ends: the columns line up when these are all equal.
+std::vector<std::size_t> first_column_ends(const std::string& rows) {
+  std::vector<std::size_t> ends;
+  std::istringstream in(rows);
+  for (std::string line; std::getline(in, line);) {
+    const auto start = line.find_first_not_of(' ', line.find_first_of(' ', 2));
+    ends.push_back(line.find(' ', start));
+  }
+  return ends;
+}
+
 TEST(ReportText, TheSummaryAmongSessionLinesIsCRowsAndTheCondition) {
   const std::string s = summary_text(testing::sample_calibration_file());
   EXPECT_THAT(s, StartsWith("calibration matrix C (lb/V, lb·in/V):\n  Fx  "));
@@ -35,9 +56,13 @@ TEST(ReportText, TheStandaloneSummaryNamesTheCasesAndTheLeaveOneOutCheck) {
   EXPECT_THAT(s, StartsWith("Calibration matrix C (lb/V, lb·in/V), 27 cases:\n"));
   EXPECT_THAT(s, HasSubstr("\nCondition number of L: "));
   EXPECT_THAT(s, HasSubstr("\nLeave-one-out rms, worst component: "));
-  EXPECT_EQ(c_rows(s),
-            c_rows(summary_text(
-                testing::sample_calibration_file())));  // the command line's, to the letter
+  // The command line's numbers, word for word; in its own panel the columns line up.
+  const std::string rows = c_rows(s);
+  EXPECT_EQ(words(rows), words(c_rows(summary_text(testing::sample_calibration_file()))));
+  const auto ends = first_column_ends(rows);
+  ASSERT_EQ(ends.size(), 6u);
+  EXPECT_TRUE(std::all_of(ends.begin(), ends.end(), [&](std::size_t e) { return e == ends[0]; }))
+      << rows;
 }
 
 TEST(ReportText, TheFullReportHasEveryTableAndTheWorstCase) {

@@ -8,7 +8,7 @@ add_test(NAME e2e.reprocess_with_the_same_calibration_gives_the_same_coefficient
 set_tests_properties(e2e.record_killed_keeps_every_point e2e.session_script_errors_name_line_and_key
   e2e.reprocess_with_the_same_calibration_gives_the_same_coefficients
   PROPERTIES LABELS "e2e" TIMEOUT 600)
-if(TARGET tunnellab-gui)
+if(TL_BUILD_GUI)
   add_test(NAME e2e.gui_offscreen_records_a_session_and_shows_it
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_offscreen.sh $<TARGET_FILE:tunnellab-gui> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.gui_offscreen_records_a_session_and_shows_it

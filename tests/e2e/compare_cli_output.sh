@@ -30,7 +30,13 @@ for side in old new; do
   $TL export --db lab.db --csv lab.db; echo "rc $?"
   $TL --help; $TL record --help
   } > out.txt 2>&1
-  sed -i -E 's/[0-9]+\.[0-9]+ s\b/T s/g; s/elapsed_s": [0-9.e-]+/elapsed_s": T/; s/[0-9]{4}-[0-9]{2}-[0-9]{2}[T ][0-9:.]+Z?/DATE/g' out.txt
+  sed -i -E -e 's/[0-9]+\.[0-9]+ s\b/T s/g' -e 's/[0-9.]+e-?[0-9]+ s of wall time/T s of wall time/' \
+    -e 's/"(elapsed_s|assemble|solve|post|mesh|total)": [0-9.e-]+/"\1": T/' \
+    -e 's/[0-9]{4}-[0-9]{2}-[0-9]{2}[T ][0-9:.]+Z?/DATE/g' out.txt
 done
-diff $out/old/out.txt $out/new/out.txt > $out/diff.txt
-echo "diff lines: $(wc -l < $out/diff.txt) ($out/diff.txt)"
+if diff $out/old/out.txt $out/new/out.txt > $out/diff.txt; then
+  echo "same output ($(wc -l < $out/new/out.txt) lines)"
+else
+  echo "DIFFERENT: $(wc -l < $out/diff.txt) diff lines in $out/diff.txt" >&2
+  exit 1
+fi

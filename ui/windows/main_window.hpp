@@ -41,7 +41,7 @@ class MainWindow : public QMainWindow {
   DatabaseBrowser* browser() const { return browser_; }
   QTableWidget* channel_table() const { return channels_; }
   PointAcquirer* acquirer() const { return acquirer_; }
-  SessionRunner* session_runner() const { return session_; }  // null without tl_session
+  SessionRunner* session_runner() const { return session_; }
   QTabWidget* tabs() const { return tabs_; }
   QString banner_text() const;
 
