@@ -1,4 +1,5 @@
-// Ctrl-C (SIGINT) and SIGTERM as a stop request: the one way a command is interrupted.
+// Ctrl-C (SIGINT) and SIGTERM as a stop request, for the commands that can stop cleanly (record,
+// acquire): the one mechanism they share.
 #pragma once
 
 #include <pthread.h>

@@ -67,7 +67,7 @@ struct MockConfig {
   // balance component (thesis §5.10). The manometer reads h − h0 = ΔP/(ρ_m g).
   double water_density = rig_defaults::kWaterDensity;  // ρ, kg/m³
   double pressure_coefficient = 0.79;  // k_p: thesis, 24 ft/s gives h − h0 ≈ −85 in of water
-  double shaft_radius_m = 0.0127;
+  double shaft_radius_m = rig_defaults::kShaftRadius;
   int shaft_component = 2;  // 0..5 = Fx..Mz; Fz by default
   double shaft_sign = 1.0;
   double manometer_density = rig_defaults::kManometerFluidDensity;  // ρ_m

@@ -9,5 +9,5 @@ if(TL_BUILD_GUI)
   add_dependencies(test_app_plot tunnellab)
 endif()
 add_test(NAME app.acquire_and_devices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmd_acquire_test.sh
-  $<TARGET_FILE:tunnellab>)
+  $<TARGET_FILE:tunnellab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.acquire_and_devices PROPERTIES LABELS unit)

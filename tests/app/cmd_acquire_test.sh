@@ -2,9 +2,9 @@
 # tunnellab acquire / devices from the outside: exit codes, messages, JSON keys, determinism.
 set -u
 TL=$1
-fail() { echo "FAIL: $*" >&2; exit 1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+SRC=$2
+source "$SRC/tests/support/lib.sh"
+tmp=$work
 
 # A Comedi device that is not there: a clear message and exit status 1, not a crash.
 "$TL" acquire --device /dev/comedi_tunnellab_absent >"$tmp/out" 2>"$tmp/err"

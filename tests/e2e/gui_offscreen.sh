@@ -5,7 +5,7 @@
 set -euo pipefail
 GUI=$1
 SRC=$2
-source "$SRC/tests/e2e/lib.sh"
+source "$SRC/tests/support/lib.sh"
 unset QT_QPA_PLATFORM DISPLAY WAYLAND_DISPLAY
 
 write_sessions 'speed = 20' 'gap_over_d = [0.2, 0.5]' 'pitch_deg = [0, 10]'

@@ -4,7 +4,7 @@
 set -euo pipefail
 TL=$1
 SRC=$2
-source "$SRC/tests/e2e/lib.sh"
+source "$SRC/tests/support/lib.sh"
 
 # A small vehicle and a run of 20 points, so the test takes seconds.
 write_sessions 'deflection_fit = "none"' 'speed = 20' \

@@ -4,7 +4,7 @@
 set -euo pipefail
 TL=$1
 SRC=$2
-source "$SRC/tests/e2e/lib.sh"
+source "$SRC/tests/support/lib.sh"
 write_sessions 'speed = 20' 'gap_over_d = [0.2, 0.5]' 'pitch_deg = [0, 10]'
 for kind in calibration tare run; do
   "$TL" record $kind.toml --db t.db --quiet > /dev/null

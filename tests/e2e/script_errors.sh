@@ -4,7 +4,7 @@
 set -euo pipefail
 TL=$1
 SRC=$2
-source "$SRC/tests/e2e/lib.sh"
+source "$SRC/tests/support/lib.sh"
 
 expect() {  # expect SCRIPT-TEXT MESSAGE-FRAGMENT
   printf '%s\n' "$1" > s.toml

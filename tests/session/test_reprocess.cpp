@@ -10,6 +10,7 @@
 #include "daq/mock_tunnel.hpp"
 #include "db/store.hpp"
 #include "model/io/vehicle_file.hpp"
+#include "calibration/dynamometer.hpp"
 #include "tests/session/session_fixtures.hpp"
 
 using namespace tl;
@@ -113,6 +114,31 @@ TEST_F(Reprocess, WithTheSameInputsGivesTheSameCoefficientsAndUncertainties) {
     EXPECT_NEAR(now.u_cs, before[i].u_cs, 1e-6 * before[i].u_cs);
     EXPECT_NEAR(now.u_cm, before[i].u_cm, 1e-6 * before[i].u_cm);
   }
+}
+
+// The dynamometer's mounting is part of the run: a rig whose balance axes are not the thesis's
+// is reduced again as it was recorded (the rotation is stored in the run's configuration).
+TEST_F(Reprocess, ARigWithAnotherMountingIsReducedAgainAsItWasRecorded) {
+  auto run = run_script(
+      "deflection_fit = \"none\"\n"
+      "[[run.point]]\ngap_over_d = 0.3\npitch_deg = 5\nspeed = 10\n");
+  // The balance turned a quarter turn about the shaft instead of the thesis's half turn.
+  Eigen::Matrix3d quarter;
+  quarter << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  run.header.rig.dynamometer_rotation = quarter;
+  ASSERT_FALSE(quarter.isApprox(calibration::DynamometerFrame::default_rotation()));
+  db::Store store = open_store();
+  db::Id calibration = 0;
+  const auto r = calibrate_and_measure(store, run, &calibration);
+  ASSERT_TRUE(r.complete);
+  const auto before = session::export_rows(store, r.id);
+  ASSERT_EQ(before.size(), 1u);
+  const auto again = session::reprocess_run(store, r.id, calibration, {}, "");
+  ASSERT_EQ(again.reductions.size(), 1u);
+  // Rounding only, as in the test above; the thesis's rotation instead would move the pitched
+  // model's Cm and Cs by far more (its x and y axes point the other way).
+  EXPECT_NEAR(again.reductions[0].cs, before[0].cs, 1e-9 * std::abs(before[0].cs));
+  EXPECT_NEAR(again.reductions[0].cm, before[0].cm, 1e-9 * std::abs(before[0].cm));
 }
 
 TEST_F(Reprocess, NamesWhatIsMissingAndStoresNothing) {

@@ -1,5 +1,5 @@
-# What the end-to-end scripts share. Source it with SRC set to the source tree: it moves into a
-# scratch folder that is removed on exit.
+# What the shell tests share (tests/e2e, tests/app). Source it with SRC set to the source tree:
+# it moves into a scratch folder that is removed on exit.
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
