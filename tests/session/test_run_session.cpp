@@ -12,13 +12,28 @@
 namespace tl::session {
 namespace {
 
-using RunSession = testing::SessionFixture;
+class RunSession : public testing::SessionFixture {
+ protected:
+  // Table 5.2 on the mock, into t.db.
+  SessionRequest calibration_request() {
+    std::ofstream(dir / "cal.toml") << "[session]\nkind = \"calibration\"\n" + testing::rig_toml() +
+                                           "[calibration]\nschedule = \"" + TL_SOURCE_DIR +
+                                           "/examples/calibration/table-5.2.toml\"\n";
+    SessionRequest request;
+    request.script = dir / "cal.toml";
+    request.database = dir / "t.db";
+    return request;
+  }
+  // A run that asks for a calibration no database holds: refused before any point.
+  void write_refused_run() {
+    std::ofstream(dir / "run.toml") << "[session]\nkind = \"run\"\n" + testing::rig_toml() +
+                                           "[run]\nvehicle = \"vehicle.toml\"\ncalibration = 4\n"
+                                           "[[run.point]]\ngap_over_d = 0.3\nspeed = 10\n";
+  }
+};
 
 TEST_F(RunSession, ARefusedSessionLeavesNoNewDatabase) {
-  // The calibration the run asks for is not in the (new) database: refused before any point.
-  std::ofstream(dir / "run.toml") << "[session]\nkind = \"run\"\n" + testing::rig_toml() +
-                                         "[run]\nvehicle = \"vehicle.toml\"\ncalibration = 4\n"
-                                         "[[run.point]]\ngap_over_d = 0.3\nspeed = 10\n";
+  write_refused_run();
   SessionRequest request;
   request.script = dir / "run.toml";
   request.database = dir / "new.db";
@@ -28,9 +43,7 @@ TEST_F(RunSession, ARefusedSessionLeavesNoNewDatabase) {
 }
 
 TEST_F(RunSession, AnExistingDatabaseIsNeverRemoved) {
-  std::ofstream(dir / "run.toml") << "[session]\nkind = \"run\"\n" + testing::rig_toml() +
-                                         "[run]\nvehicle = \"vehicle.toml\"\ncalibration = 4\n"
-                                         "[[run.point]]\ngap_over_d = 0.3\nspeed = 10\n";
+  write_refused_run();
   { open_store(); }  // an empty notebook made by `db init`, say
   SessionRequest request;
   request.script = dir / "run.toml";
@@ -40,12 +53,7 @@ TEST_F(RunSession, AnExistingDatabaseIsNeverRemoved) {
 }
 
 TEST_F(RunSession, CalibratesWithTheRequestsSeedAndSaysWhatItRunsOn) {
-  std::ofstream(dir / "cal.toml") << "[session]\nkind = \"calibration\"\n" + testing::rig_toml() +
-                                         "[calibration]\nschedule = \"" + TL_SOURCE_DIR +
-                                         "/examples/calibration/table-5.2.toml\"\n";
-  SessionRequest request;
-  request.script = dir / "cal.toml";
-  request.database = dir / "t.db";
+  SessionRequest request = calibration_request();
   request.seed = 42;
   std::string device;
   int points = 0;
@@ -64,12 +72,7 @@ TEST_F(RunSession, CalibratesWithTheRequestsSeedAndSaysWhatItRunsOn) {
 }
 
 TEST_F(RunSession, AStopRequestedBeforeTheStartStoresNothingOfTheCalibration) {
-  std::ofstream(dir / "cal.toml") << "[session]\nkind = \"calibration\"\n" + testing::rig_toml() +
-                                         "[calibration]\nschedule = \"" + TL_SOURCE_DIR +
-                                         "/examples/calibration/table-5.2.toml\"\n";
-  SessionRequest request;
-  request.script = dir / "cal.toml";
-  request.database = dir / "t.db";
+  SessionRequest request = calibration_request();
   std::stop_source stop;
   stop.request_stop();
   const SessionResult r = run_session(request, {}, stop.get_token());
