@@ -96,19 +96,9 @@ PointPlan parse_point(TomlTable& p, const RigConfig& rig, std::optional<double> 
   return plan;
 }
 
-}  // namespace
-
-SessionScript parse_session_script(const std::string& text, const std::filesystem::path& file) {
-  const std::string name = file.string();
-  const toml::table doc = parse_toml(text, name);
-  TomlTable top(doc, name, "");
-  SessionScript script;
-  SessionHeader& h = script.header;
-  h.file = name;
-
-  auto s = top.table("session");
-  if (!s) throw InputError(name, 1, "session", "missing: a script starts with a [session] table");
-  const std::string kind = s->required<std::string>("kind");
+// [session]: what every script has.
+void parse_header(TomlTable& s, SessionHeader& h) {
+  const std::string kind = s.required<std::string>("kind");
   if (kind == "calibration")
     h.kind = SessionKind::Calibration;
   else if (kind == "tare")
@@ -116,27 +106,30 @@ SessionScript parse_session_script(const std::string& text, const std::filesyste
   else if (kind == "run")
     h.kind = SessionKind::Run;
   else
-    s->fail("kind", "expected \"calibration\", \"tare\" or \"run\", found \"" + kind + "\"");
-  h.operator_name = s->get_or<std::string>("operator", "");
-  h.notes = s->get_or<std::string>("notes", "");
-  h.device = s->get_or<std::string>("device", h.device);
-  h.interactive = s->get_or("interactive", false);
-  const auto samples = s->get_or<std::int64_t>("samples", 500);
+    s.fail("kind", "expected \"calibration\", \"tare\" or \"run\", found \"" + kind + "\"");
+  h.operator_name = s.get_or<std::string>("operator", "");
+  h.notes = s.get_or<std::string>("notes", "");
+  h.device = s.get_or<std::string>("device", h.device);
+  h.interactive = s.get_or("interactive", false);
+  const auto samples = s.get_or<std::int64_t>("samples", 500);
   if (samples < 2 || samples > 10'000'000)
-    s->fail("samples", "expected 2 to 10,000,000 scans per point");
+    s.fail("samples", "expected 2 to 10,000,000 scans per point");
   h.samples = static_cast<std::size_t>(samples);
-  h.rate_hz = s->get_or("rate_hz", h.rate_hz);
+  h.rate_hz = s.get_or("rate_hz", h.rate_hz);
   if (!(h.rate_hz > 0 && h.rate_hz <= 1e6))
-    s->fail("rate_hz", "expected a scan rate in Hz, 0 to 1e6");
+    s.fail("rate_hz", "expected a scan rate in Hz, 0 to 1e6");
+}
 
-  // The rig: inline [rig], or a rig file named in [session] rig = "...", not both.
+// The rig: inline [rig], or a rig file named in [session] rig = "...", not both.
+void parse_rig_of(TomlTable& top, TomlTable& s, const std::filesystem::path& file,
+                  SessionHeader& h) {
   std::optional<toml::table> rig_doc;
   std::optional<TomlTable> rig_table = top.table("rig");
-  if (auto rig_file = s->optional<std::string>("rig")) {
-    if (rig_table) s->fail("rig", "the rig is given twice: here and in a [rig] table");
+  if (auto rig_file = s.optional<std::string>("rig")) {
+    if (rig_table) s.fail("rig", "the rig is given twice: here and in a [rig] table");
     const auto path = relative_to(file, *rig_file);
     const std::optional<std::string> rig_text = read_file_if_readable(path);
-    if (!rig_text) s->fail("rig", "cannot read the rig file " + path.string());
+    if (!rig_text) s.fail("rig", "cannot read the rig file " + path.string());
     rig_doc = parse_toml(*rig_text, path.string());
     TomlTable rig_top(*rig_doc, path.string(), "");
     rig_table = rig_top.table("rig");
@@ -151,81 +144,112 @@ SessionScript parse_session_script(const std::string& text, const std::filesyste
   } else {
     h.mock = parse_mock(std::nullopt, h.rig);
   }
+}
+
+CalibrationScript parse_calibration(TomlTable& top, const TomlTable& s,
+                                    const std::filesystem::path& file) {
+  const std::string name = file.string();
+  auto c = top.table("calibration");
+  if (!c)
+    throw InputError(name, s.line(), "calibration",
+                     "missing: a calibration session needs a [calibration] table");
+  CalibrationScript body;
+  body.schedule = relative_to(file, c->required<std::string>("schedule"));
+  body.schedule_line = c->line("schedule");
+  body.name = c->get_or<std::string>("name", body.schedule.stem().string());
+  if (auto out = c->optional<std::string>("out")) body.out = relative_to(file, *out);
+  c->finish();
+  return body;
+}
+
+TareScript parse_tare(TomlTable& top, const TomlTable& s, const std::filesystem::path& file,
+                      const RigConfig& rig) {
+  const std::string name = file.string();
+  auto t = top.table("tare");
+  if (!t)
+    throw InputError(name, s.line(), "tare", "missing: a tare session needs a [tare] table");
+  TareScript body;
+  auto speeds = t->numbers("speeds");
+  if (!speeds || speeds->size() < 3)
+    t->fail("speeds", "expected a list of at least 3 tunnel speeds for the quadratic fit");
+  for (double v : *speeds) body.speeds.push_back(positive_speed(*t, "speeds", v, rig));
+  t->finish();
+  return body;
+}
+
+RunScript parse_run(TomlTable& top, const TomlTable& s, const std::filesystem::path& file,
+                    const RigConfig& rig) {
+  const std::string name = file.string();
+  auto r = top.table("run");
+  if (!r)
+    throw InputError(name, s.line(), "run", "missing: a measurement run needs a [run] table");
+  RunScript body;
+  body.vehicle = relative_to(file, r->required<std::string>("vehicle"));
+  body.vehicle_line = r->line("vehicle");
+  body.calibration = parse_ref(*r, "calibration", false, &file);
+  body.deflection_fit = parse_ref(*r, "deflection_fit", true);
+  if (auto p = r->optional<std::string>("panels")) {
+    const auto count =
+        model::parse_panel_count(*p, name, r->line("panels"), r->field("panels"));
+    body.panels_nt = count.around;
+    body.panels_nx = count.along;
+  }
+  body.manometer_h0 = r->optional<double>("manometer_h0");
+  body.prediction_curve = r->get_or<int>("prediction_curve", body.prediction_curve);
+  if (body.prediction_curve < 0 || body.prediction_curve > 200)
+    r->fail("prediction_curve",
+            "expected a number of predictions per pitch angle from 0 (none) to 200");
+  std::optional<double> speed;
+  if (auto v = r->optional<double>("speed")) speed = positive_speed(*r, "speed", *v, rig);
+  // A grid (gap_over_d × pitch_deg, pitch by pitch), explicit [[run.point]]s, or both.
+  auto gaps = r->numbers("gap_over_d");
+  auto pitches = r->numbers("pitch_deg");
+  if (gaps || pitches) {
+    if (!gaps) r->fail("gap_over_d", "missing: pitch_deg is given, so give the gaps too");
+    if (!speed) r->fail("speed", "missing: a grid of points needs a speed");
+    for (double pitch : pitches ? *pitches : std::vector<double>{0.0})
+      for (double g : *gaps) {
+        if (!(g > 0)) r->fail("gap_over_d", "every gap/D must be positive");
+        if (std::abs(pitch) > 45)
+          r->fail("pitch_deg", "expected pitch angles within ±45 degrees");
+        body.points.push_back(
+            {g, std::nullopt, pitch, speed, std::nullopt, std::nullopt, r->line("gap_over_d")});
+      }
+  }
+  for (auto& p : r->tables("point")) body.points.push_back(parse_point(p, rig, speed));
+  if (body.points.empty())
+    r->fail("gap_over_d",
+            "missing: a run needs points (gap_over_d and pitch_deg, or [[run.point]])");
+  r->finish();
+  return body;
+}
+
+}  // namespace
+
+SessionScript parse_session_script(const std::string& text, const std::filesystem::path& file) {
+  const std::string name = file.string();
+  const toml::table doc = parse_toml(text, name);
+  TomlTable top(doc, name, "");
+  SessionScript script;
+  SessionHeader& h = script.header;
+  h.file = name;
+
+  auto s = top.table("session");
+  if (!s) throw InputError(name, 1, "session", "missing: a script starts with a [session] table");
+  parse_header(*s, h);
+  parse_rig_of(top, *s, file, h);
   s->finish();
 
   switch (h.kind) {
-    case SessionKind::Calibration: {
-      auto c = top.table("calibration");
-      if (!c)
-        throw InputError(name, s->line(), "calibration",
-                         "missing: a calibration session needs a [calibration] table");
-      CalibrationScript body;
-      body.schedule = relative_to(file, c->required<std::string>("schedule"));
-      body.schedule_line = c->line("schedule");
-      body.name = c->get_or<std::string>("name", body.schedule.stem().string());
-      if (auto out = c->optional<std::string>("out")) body.out = relative_to(file, *out);
-      c->finish();
-      script.body = body;
+    case SessionKind::Calibration:
+      script.body = parse_calibration(top, *s, file);
       break;
-    }
-    case SessionKind::Tare: {
-      auto t = top.table("tare");
-      if (!t)
-        throw InputError(name, s->line(), "tare", "missing: a tare session needs a [tare] table");
-      TareScript body;
-      auto speeds = t->numbers("speeds");
-      if (!speeds || speeds->size() < 3)
-        t->fail("speeds", "expected a list of at least 3 tunnel speeds for the quadratic fit");
-      for (double v : *speeds) body.speeds.push_back(positive_speed(*t, "speeds", v, h.rig));
-      t->finish();
-      script.body = body;
+    case SessionKind::Tare:
+      script.body = parse_tare(top, *s, file, h.rig);
       break;
-    }
-    case SessionKind::Run: {
-      auto r = top.table("run");
-      if (!r)
-        throw InputError(name, s->line(), "run", "missing: a measurement run needs a [run] table");
-      RunScript body;
-      body.vehicle = relative_to(file, r->required<std::string>("vehicle"));
-      body.vehicle_line = r->line("vehicle");
-      body.calibration = parse_ref(*r, "calibration", false, &file);
-      body.deflection_fit = parse_ref(*r, "deflection_fit", true);
-      if (auto p = r->optional<std::string>("panels")) {
-        const auto count =
-            model::parse_panel_count(*p, name, r->line("panels"), r->field("panels"));
-        body.panels_nt = count.around;
-        body.panels_nx = count.along;
-      }
-      body.manometer_h0 = r->optional<double>("manometer_h0");
-      body.prediction_curve = r->get_or<int>("prediction_curve", body.prediction_curve);
-      if (body.prediction_curve < 0 || body.prediction_curve > 200)
-        r->fail("prediction_curve",
-                "expected a number of predictions per pitch angle from 0 (none) to 200");
-      std::optional<double> speed;
-      if (auto v = r->optional<double>("speed")) speed = positive_speed(*r, "speed", *v, h.rig);
-      // A grid (gap_over_d × pitch_deg, pitch by pitch), explicit [[run.point]]s, or both.
-      auto gaps = r->numbers("gap_over_d");
-      auto pitches = r->numbers("pitch_deg");
-      if (gaps || pitches) {
-        if (!gaps) r->fail("gap_over_d", "missing: pitch_deg is given, so give the gaps too");
-        if (!speed) r->fail("speed", "missing: a grid of points needs a speed");
-        for (double pitch : pitches ? *pitches : std::vector<double>{0.0})
-          for (double g : *gaps) {
-            if (!(g > 0)) r->fail("gap_over_d", "every gap/D must be positive");
-            if (std::abs(pitch) > 45)
-              r->fail("pitch_deg", "expected pitch angles within ±45 degrees");
-            body.points.push_back(
-                {g, std::nullopt, pitch, speed, std::nullopt, std::nullopt, r->line("gap_over_d")});
-          }
-      }
-      for (auto& p : r->tables("point")) body.points.push_back(parse_point(p, h.rig, speed));
-      if (body.points.empty())
-        r->fail("gap_over_d",
-                "missing: a run needs points (gap_over_d and pitch_deg, or [[run.point]])");
-      r->finish();
-      script.body = body;
+    case SessionKind::Run:
+      script.body = parse_run(top, *s, file, h.rig);
       break;
-    }
   }
   top.finish();
   return script;

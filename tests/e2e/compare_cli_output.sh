@@ -4,7 +4,7 @@
 # must not change what a person sees (a restructuring) leaves only timing lines in the diff.
 # usage: tests/e2e/compare_cli_output.sh OLD_TUNNELLAB NEW_TUNNELLAB SOURCE_TREE
 set -u
-OLD=$1 NEW=$2 SRC=$3
+OLD=$(realpath "$1") NEW=$(realpath "$2") SRC=$(realpath "$3")
 out=$(mktemp -d); mkdir -p $out/old $out/new
 for side in old new; do
   TL=$OLD; [ $side = new ] && TL=$NEW
