@@ -1,3 +1,4 @@
+// Opening a notebook: refusing what is not one, migrating old ones, the connection's settings.
 #include "db/database.hpp"
 
 #include <SQLiteCpp/Statement.h>

@@ -1,3 +1,4 @@
+// Bringing an older notebook up to the current schema, one version at a time, in a transaction.
 #include "db/migrations.hpp"
 
 #include <SQLiteCpp/Statement.h>

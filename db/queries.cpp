@@ -1,3 +1,4 @@
+// The SELECTs the store and the reader share, and turning their rows into records.
 #include "db/queries.hpp"
 
 #include <SQLiteCpp/Statement.h>

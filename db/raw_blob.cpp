@@ -1,3 +1,4 @@
+// The raw scans of a point as one blob: its layout, writing and reading it back.
 #include "db/raw_blob.hpp"
 
 #include <bit>

@@ -1,3 +1,4 @@
+// The window's read-only view of a notebook that a recorder may be writing.
 #include "db/reader.hpp"
 
 #include "common/error.hpp"

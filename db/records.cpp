@@ -1,3 +1,4 @@
+// The records' own small rules: kinds and statuses as text and back.
 #include "db/records.hpp"
 
 #include <array>

@@ -1,3 +1,4 @@
+// Reprocessing's storage side: each channel's mean and spread recomputed from a point's raw scans.
 #include "db/reprocess.hpp"
 
 #include <cmath>

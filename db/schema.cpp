@@ -1,3 +1,4 @@
+// The current schema of the notebook, as SQL.
 #include "db/schema.hpp"
 
 #include <SQLiteCpp/Statement.h>

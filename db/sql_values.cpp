@@ -1,3 +1,4 @@
+// Values between C++ and SQLite: binding and reading numbers, ids and times.
 #include "db/sql_values.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Times as the notebook writes them: UTC, ISO 8601, sortable.
 #include "db/utc_time.hpp"
 
 #include <chrono>

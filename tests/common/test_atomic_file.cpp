@@ -8,8 +8,8 @@
 #include <sstream>
 #include <thread>
 
-#include "tests/support/command.hpp"
 #include "common/atomic_file.hpp"
+#include "tests/support/command.hpp"
 
 namespace fs = std::filesystem;
 

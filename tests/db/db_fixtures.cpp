@@ -1,4 +1,4 @@
-#include "tests/support/command.hpp"
+// The store tests' shared fixtures: scratch folders, files, points and a referenced run.
 #include "tests/db/db_fixtures.hpp"
 
 #include <unistd.h>
@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "db/hashes.hpp"
+#include "tests/support/command.hpp"
 
 namespace tl::db::testing {
 namespace fs = std::filesystem;

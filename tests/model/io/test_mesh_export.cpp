@@ -7,11 +7,11 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "tests/support/command.hpp"
 #include "common/error.hpp"
 #include "tests/model/geometry_test_util.hpp"
 #include "model/io/mesh_export.hpp"
 #include "model/geometry/panelizer.hpp"
+#include "tests/support/command.hpp"
 
 using namespace tl::model;
 namespace fs = std::filesystem;
