@@ -47,8 +47,20 @@ CalibrationWizard::CalibrationWizard(std::filesystem::path script, std::filesyst
   setOption(QWizard::NoBackButtonOnLastPage);
   setOption(QWizard::DisabledBackButtonOnLastPage);
   runner_ = new SessionRunner(this);
+  setPage(SetupPage, build_setup_page(script, database, device));
+  CasesPageWidget* cases = build_cases_page();
+  setPage(CasesPage, cases);
+  setPage(ReportPage, build_report_page());
+  connect(acquire_, &QPushButton::clicked, this, &CalibrationWizard::acquire);
+  connect(stop_, &QPushButton::clicked, this, &CalibrationWizard::stop_session);
+  connect_runner(cases);
+  resize(900, 700);
+}
 
-  // 1. Setup.
+// 1. The script, the database and the device; Next starts the session.
+QWizardPage* CalibrationWizard::build_setup_page(const std::filesystem::path& script,
+                                                 const std::filesystem::path& database,
+                                                 const std::string& device) {
   auto* setup = new SetupPageWidget([this] { return start_session(); });
   setup->setTitle("Calibration script");
   setup->setSubTitle(
@@ -72,9 +84,11 @@ CalibrationWizard::CalibrationWizard(std::filesystem::path script, std::filesyst
   form->addRow("Device:", device_);
   setup->setCommitPage(true);  // once the session runs there is no going back to change it
   setup->setButtonText(QWizard::CommitButton, "Start");
-  setPage(SetupPage, setup);
+  return setup;
+}
 
-  // 2. Cases.
+// 2. The load cases: the instruction, Acquire, the point's progress, the live channels, the log.
+CasesPageWidget* CalibrationWizard::build_cases_page() {
   auto* cases = new CasesPageWidget(this);
   cases->setTitle("Load cases");
   cases->setSubTitle(
@@ -105,9 +119,11 @@ CalibrationWizard::CalibrationWizard(std::filesystem::path script, std::filesyst
   box->addLayout(buttons);
   box->addWidget(live_, 2);
   box->addWidget(log_, 1);
-  setPage(CasesPage, cases);
+  return cases;
+}
 
-  // 3. Report.
+// 3. The report, once the session has fitted and stored the calibration.
+QWizardPage* CalibrationWizard::build_report_page() {
   auto* rep = new QWizardPage();
   rep->setTitle("Calibration report");
   report_title_ = new QLabel();
@@ -121,10 +137,11 @@ CalibrationWizard::CalibrationWizard(std::filesystem::path script, std::filesyst
   auto* rbox = new QVBoxLayout(rep);
   rbox->addWidget(report_title_);
   rbox->addWidget(report_, 1);
-  setPage(ReportPage, rep);
+  return rep;
+}
 
-  connect(acquire_, &QPushButton::clicked, this, &CalibrationWizard::acquire);
-  connect(stop_, &QPushButton::clicked, this, &CalibrationWizard::stop_session);
+// The session's prompts, news, progress, cases and end, shown on the pages.
+void CalibrationWizard::connect_runner(CasesPageWidget* cases_page) {
   connect(runner_, &SessionRunner::prompt, this, [this](const QString& what) {
     instruction_->setText(what);
     progress_->setValue(0);  // the bar belongs to the point about to be taken
@@ -147,7 +164,6 @@ CalibrationWizard::CalibrationWizard(std::filesystem::path script, std::filesyst
                       .arg(QString::fromStdString(r.label.empty() ? r.kind : r.label)));
     log_->scrollToBottom();
   });
-  auto* cases_page = cases;
   connect(runner_, &SessionRunner::finished, this,
           [this, cases_page](bool complete, qlonglong id, QString, QString summary, QString text) {
             finished_ = true;
@@ -173,7 +189,6 @@ CalibrationWizard::CalibrationWizard(std::filesystem::path script, std::filesyst
     report_->setPlainText(m);
     cases_page->changed();
   });
-  resize(900, 700);
 }
 
 CalibrationWizard::~CalibrationWizard() = default;

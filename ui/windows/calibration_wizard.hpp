@@ -15,6 +15,8 @@ class QPushButton;
 
 namespace tl::ui {
 
+class CasesPageWidget;
+
 class LiveChannelPlot;
 
 // Three pages: the calibration script and the database; the load cases, one prompt at a time
@@ -41,6 +43,11 @@ class CalibrationWizard : public QWizard {
 
  private:
   friend class CasesPageWidget;
+  QWizardPage* build_setup_page(const std::filesystem::path& script,
+                                const std::filesystem::path& database, const std::string& device);
+  CasesPageWidget* build_cases_page();
+  QWizardPage* build_report_page();
+  void connect_runner(CasesPageWidget* cases_page);
   bool start_session();
   bool finished_ = false;
   bool complete_ = false;
