@@ -7,6 +7,7 @@
 #include "calibration/reduction.hpp"
 #include "common/error.hpp"
 #include "common/read_file.hpp"
+#include "common/units.hpp"
 #include "common/version.hpp"
 #include "model/io/vehicle_file.hpp"
 #include "common/number_format.hpp"
@@ -16,12 +17,9 @@
 #include "session/records.hpp"
 #include "session/run_configuration.hpp"
 #include "session/session_context.hpp"
-#include "common/units.hpp"
 
 namespace tl::session {
 namespace {
-
-constexpr double kDeg = units::kRadiansPerDegree;
 
 // Points placed by the model's height get their gap/D now that the body is known; a height that
 // puts it into the wall is refused before anything is stored.
@@ -29,14 +27,15 @@ RunScript with_gaps(const RunScript& planned, const Predictor& predictor, const 
   RunScript script = planned;
   for (auto& p : script.points) {
     if (!p.height_m) continue;
-    p.gap_over_d = predictor.gap_over_d(*p.height_m, p.pitch_deg * kDeg);
+    const double pitch = p.pitch_deg * units::kRadiansPerDegree;
+    p.gap_over_d = predictor.gap_over_d(*p.height_m, pitch);
     if (!(p.gap_over_d > 0))
       throw InputError(
           file, p.line, "run.point",
           "height " + format_fixed(*p.height_m, 4) + " m at pitch " + format_fixed(p.pitch_deg, 1) +
               " deg puts the body into the wall (its "
               "axis must be at least " +
-              format_fixed(predictor.wall_height(0.0, p.pitch_deg * kDeg), 4) + " m above it)");
+              format_fixed(predictor.wall_height(0.0, pitch), 4) + " m above it)");
   }
   return script;
 }
@@ -180,7 +179,7 @@ class MeasurementRun {
  private:
   bool at_configuration(const PointPlan& plan) const {
     return configuration_ && configuration_->first == plan.gap_over_d &&
-           configuration_->second == plan.pitch_deg * kDeg;
+           configuration_->second == plan.pitch_deg * units::kRadiansPerDegree;
   }
 
   // The prediction of a configuration: from the store when it holds it, else solved and stored.
@@ -207,7 +206,7 @@ class MeasurementRun {
 
   // A new position of the model: its prediction, then a zero reading with the tunnel still.
   std::optional<std::string> move_to_configuration(const PointPlan& plan) {
-    const double pitch = plan.pitch_deg * kDeg;
+    const double pitch = plan.pitch_deg * units::kRadiansPerDegree;
     configuration_ = {plan.gap_over_d, pitch};
     prediction_ = prediction_at(plan.gap_over_d, pitch, plan.pitch_deg);
     mock_loads_->add(prediction_.wall_height, pitch, prediction_.per_q);
@@ -249,7 +248,7 @@ class MeasurementRun {
     m.rpm = plan.rpm.value_or(0.0);
     m.height_m = prediction_.wall_height;
     m.gap_over_d = plan.gap_over_d;
-    m.pitch_rad = plan.pitch_deg * kDeg;
+    m.pitch_rad = configuration_->second;  // the configuration this point is taken in
     const calibration::PointInput in = point_input(basis_, m, rig.water_density);
     const calibration::ReducedPoint reduced = calibration::reduce_point(in);
 

@@ -6,16 +6,11 @@
 #include <map>
 
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "common/version.hpp"
 #include "session/records.hpp"
-#include "common/units.hpp"
 
 namespace tl::session {
-namespace {
-
-constexpr double kDeg = units::kRadiansPerDegree;
-
-}  // namespace
 
 void add_prediction_curves(const RunScript& script, const Predictor& predictor,
                            const std::string& sha, db::Store& store, const Observer& observer,
@@ -34,10 +29,10 @@ void add_prediction_curves(const RunScript& script, const Predictor& predictor,
     int computed = 0;
     for (double g : curve) {
       if (stop.stop_requested()) return;
-      const db::PredictionKey key{sha, nt, nx, g, pitch_deg * kDeg, tl::kVersion};
+      const db::PredictionKey key{sha, nt, nx, g, pitch_deg * units::kRadiansPerDegree, tl::kVersion};
       if (store.find_prediction(key)) continue;
       try {
-        store.add_prediction(prediction_record(predictor.predict(g, pitch_deg * kDeg), sha));
+        store.add_prediction(prediction_record(predictor.predict(g, pitch_deg * units::kRadiansPerDegree), sha));
         ++computed;
       } catch (const std::exception& e) {
         observer.say("prediction curve at pitch " + format_fixed(pitch_deg, 1) +
