@@ -127,7 +127,10 @@ Point ComediDevice::acquire(std::stop_token stop, const ProgressCallback& progre
   // Both paths share the point's header; each fills raw and its own notes.
   bool by_command = (flags_ & SDF_CMD) != 0;
   std::vector<std::string> notes;
-  if (!by_command) notes.push_back("the board has no command support: software-timed reads");
+  if (!by_command)
+    notes.push_back(
+        "the board has no command support (a DAS-16 has none without its DMA channel): "
+        "software-timed reads");
   if (by_command && comedi_get_read_subdevice(dev_) != static_cast<int>(subdevice_) &&
       comedi_set_read_subdevice(dev_, subdevice_) < 0) {
     by_command = false;
@@ -139,6 +142,8 @@ Point ComediDevice::acquire(std::stop_token stop, const ProgressCallback& progre
   }
   Point p = by_command ? acquire_by_command(stop, progress) : acquire_by_reads(stop, progress);
   p.notes.insert(p.notes.begin(), notes.begin(), notes.end());
+  // The notes are what the notebook keeps of a point, so they say how its volts were made.
+  p.notes.push_back("volts: " + p.converter);
   return p;
 }
 

@@ -16,6 +16,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The multiplexer's settling time before each software-timed conversion. Multiplexed 12- and
+// 16-bit boards settle to their resolution in 2 to 10 µs from a low-impedance source such as the
+// dynamometer's bridge amplifiers (the DAS-16 converts in 15 µs, NI E boards in 5); 20 µs covers
+// them with margin and costs 0.12 ms a scan of six channels, nothing at software-timed rates.
+constexpr unsigned kSettlingNs = 20'000;
+
 // Sleeps until `due`, waking often enough to notice a stop request; false when one came.
 bool wait_until(Clock::time_point due, const std::stop_token& stop) {
   while (Clock::now() < due) {
@@ -50,10 +56,12 @@ void ComediDevice::read_scan(std::size_t scan, std::vector<std::uint32_t>& raw) 
   const unsigned aref = detail::comedi_aref(acq_.aref);
   for (const unsigned ch : acq_.channels) {
     lsampl_t d = 0;
-    if (comedi_data_read(dev_, subdevice_, ch, acq_.range, aref, &d) < 0) {
-      AcquisitionError e =
-          detail::comedi_error(options_.path, "comedi_data_read (scan " + std::to_string(scan + 1) +
-                                                  " of " + std::to_string(acq_.scans) + ")");
+    // comedi_data_read_delayed switches the multiplexer, waits, then converts: a plain
+    // comedi_data_read converts at once and reads the previous channel's voltage into this one.
+    if (comedi_data_read_delayed(dev_, subdevice_, ch, acq_.range, aref, &d, kSettlingNs) < 0) {
+      AcquisitionError e = detail::comedi_error(
+          options_.path, "comedi_data_read_delayed (scan " + std::to_string(scan + 1) + " of " +
+                             std::to_string(acq_.scans) + ")");
       if (e.kind() == ErrorKind::DeviceGone) close();
       throw e;
     }

@@ -52,6 +52,12 @@ int aref_flag(Aref a) {
 
 AcquisitionError comedi_error(const std::string& device, std::string operation) {
   const int e = comedi_errno();
+  // The kernel's answer to a command on a subdevice another open file is running one on (it
+  // cancels a command itself when the file that started it is closed).
+  if (e == EBUSY)
+    return AcquisitionError(ErrorKind::Failed, device, std::move(operation), comedi_strerror(e),
+                            "Another program is acquiring from the board ('fuser -v " + device +
+                                "' names it); stop it, then repeat the point");
   return error_from_errno(e, device, std::move(operation), comedi_strerror(e));
 }
 

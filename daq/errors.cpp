@@ -74,21 +74,24 @@ std::string advice_for(ErrorKind kind, std::string_view device) {
   const std::string dev(device.empty() ? "the device" : device);
   switch (kind) {
     case ErrorKind::NoDevice:
+      // das16's options are the I/O base, an unused IRQ and the DMA channel (1 or 3); without
+      // the DMA channel the driver offers no commands and every point is software-timed.
       return "Check that the board is in the computer and its Comedi driver is loaded and "
              "configured (ls /dev/comedi*; a legacy ISA board such as the Dash-16 needs "
              "'sudo comedi_config " +
              dev +
-             " das16 <io-base>,<irq>'). 'tunnellab devices' lists "
-             "what is present; '--device mock' runs the simulated tunnel instead";
+             " das16 <io-base>,0,<dma-channel>', e.g. 0x300,0,3 as its jumpers are set). "
+             "'tunnellab devices' lists what is present; '--device mock' runs the simulated "
+             "tunnel instead";
     case ErrorKind::NoPermission:
       return "Add yourself to the iocard group: sudo adduser $USER iocard, then log in again "
              "(or ask whoever administers this computer)";
     case ErrorKind::Overflow:
       return "The board's buffer filled up before the program read it, so samples were lost and "
              "the point was discarded. Repeat the point; if it happens again lower the rate or the "
-             "channel count, close other busy programs, or enlarge the buffer "
-             "(sudo comedi_config --read-buffer 1024 " +
-             dev + ")";
+             "channel count, close other busy programs, or give the board a larger buffer than it "
+             "has now ('sudo comedi_config --read-buffer <kB> " +
+             dev + "')";
     case ErrorKind::DeviceGone:
       return "The board disappeared during the point (unplugged, or its driver was unloaded); "
              "the point was discarded and the points recorded before it are kept. Reconnect the "

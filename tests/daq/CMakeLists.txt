@@ -9,7 +9,8 @@ if(COMEDI_FOUND)
   # The Comedi device code linked against the scripted fake instead of comedilib.
   tl_add_test(test_daq_comedi_fake
               SOURCES test_comedi_open.cpp test_comedi_acquire.cpp test_comedi_faults.cpp
-                      test_comedi_volts.cpp fake_comedi.cpp
+                      test_comedi_volts.cpp test_comedi_boards.cpp fake_comedi.cpp
+                      fake_comedi_command.cpp fake_boards.cpp
               LIBS tl_daq_comedi_core)
   target_include_directories(test_daq_comedi_fake PRIVATE ${COMEDI_INCLUDE_DIRS})
   # The real board, skipped when the machine has none.

@@ -1,4 +1,4 @@
-// A link-time fake of the comedilib functions the Comedi device calls, driven by scripted boards.
+// A link-time fake of comedilib's device, data-read and calibration functions over scripted boards.
 #include "tests/daq/fake_comedi.hpp"
 
 #include <cerrno>
@@ -8,34 +8,32 @@
 #include <map>
 #include <stdexcept>
 
-#include "daq/comedi_stream.hpp"
-
-struct comedi_t_struct {
-  std::string path;
-  bool running = false;
-  std::size_t stream_bytes = 0;          // bytes of the running command delivered so far
-  std::vector<std::size_t> per_channel;  // samples taken so far of each channel
-  unsigned char sample_bytes[sizeof(lsampl_t)] = {};  // the sample a read is in the middle of
-};
+#include "tests/daq/fake_comedi_state.hpp"
 
 namespace tl::daq::fake {
+
+Calls g_calls;
+std::uint64_t g_now_ns = 0;
+std::map<int, comedi_t*> g_handles;
+
 namespace {
 std::vector<Board> g_boards;
-Calls g_calls;
 int g_errno = 0;
 int g_oor = COMEDI_OOR_NAN;
+int g_next_fd = 1000;  // far above the test process's own descriptors
 comedi_calibration_t g_calibration{};
+}  // namespace
 
 int fail(int e) {
   g_errno = e;
   errno = e;
   return -1;
 }
-}  // namespace
 
 void install(std::vector<Board> boards) {
   g_boards = std::move(boards);
   g_calls = Calls{};
+  g_now_ns = 0;
   g_errno = 0;
   g_oor = COMEDI_OOR_NAN;  // comedilib's default: the code under test must change it
 }
@@ -81,11 +79,14 @@ comedi_t* comedi_open(const char* fn) {
   }
   auto* it = new comedi_t_struct;
   it->path = fn;
+  it->fd = g_next_fd++;
+  g_handles[it->fd] = it;
   return it;
 }
 
 int comedi_close(comedi_t* it) {
   ++g_calls.closes;
+  g_handles.erase(it->fd);
   delete it;
   return 0;
 }
@@ -94,7 +95,7 @@ int comedi_errno(void) { return g_errno; }
 
 const char* comedi_strerror(int errnum) { return std::strerror(errnum); }
 
-int comedi_fileno(comedi_t*) { return -1; }
+int comedi_fileno(comedi_t* it) { return it->fd; }
 
 enum comedi_oor_behavior comedi_set_global_oor_behavior(enum comedi_oor_behavior behavior) {
   const auto old = static_cast<comedi_oor_behavior>(g_oor);
@@ -106,19 +107,25 @@ enum comedi_oor_behavior comedi_set_global_oor_behavior(enum comedi_oor_behavior
 const char* comedi_get_driver_name(comedi_t* it) { return of(it).driver.c_str(); }
 const char* comedi_get_board_name(comedi_t* it) { return of(it).board.c_str(); }
 
-int comedi_get_n_subdevices(comedi_t* it) { return of(it).has_ai ? 2 : 1; }
+// The analog input (when there is one), a digital I/O, then the calibration DACs (when there are).
+int comedi_get_n_subdevices(comedi_t* it) {
+  const Board& b = of(it);
+  return (b.has_ai ? 2 : 1) + (b.has_caldacs ? 1 : 0);
+}
 
 int comedi_get_subdevice_type(comedi_t* it, unsigned int subdevice) {
   const Board& b = of(it);
   if (b.has_ai && subdevice == b.ai_subdevice) return COMEDI_SUBD_AI;
-  if (subdevice < 2) return COMEDI_SUBD_DIO;
+  const unsigned n = static_cast<unsigned>(comedi_get_n_subdevices(it));
+  if (b.has_caldacs && subdevice == n - 1) return COMEDI_SUBD_CALIB;
+  if (subdevice < n) return COMEDI_SUBD_DIO;
   return fail(EINVAL);
 }
 
 int comedi_find_subdevice_by_type(comedi_t* it, int type, unsigned int start) {
-  const Board& b = of(it);
-  if (type == COMEDI_SUBD_AI && b.has_ai && b.ai_subdevice >= start)
-    return static_cast<int>(b.ai_subdevice);
+  const int n = comedi_get_n_subdevices(it);
+  for (int i = static_cast<int>(start); i < n; ++i)
+    if (comedi_get_subdevice_type(it, static_cast<unsigned>(i)) == type) return i;
   return fail(ENODEV);
 }
 
@@ -180,11 +187,14 @@ double comedi_to_physical(lsampl_t data, const comedi_polynomial_t* p) {
   return value;
 }
 
-int comedi_data_read(comedi_t* it, unsigned int, unsigned int chan, unsigned int range,
-                     unsigned int aref, lsampl_t* data) {
+// comedi_data_read_delayed: the kernel refuses instructions on a subdevice that runs a command.
+int comedi_data_read_delayed(comedi_t* it, unsigned int, unsigned int chan, unsigned int range,
+                             unsigned int aref, lsampl_t* data, unsigned int nano_sec) {
   Board& b = of(it);
   ++g_calls.data_reads;
   g_calls.data_read_chanspecs.push_back(CR_PACK(chan, range, aref));
+  g_calls.data_read_settle_ns.push_back(nano_sec);
+  if (it->running) return fail(EBUSY);
   // The (k+1)-th sample of a channel opens scan k+1: the board is gone by then.
   if (it->per_channel.size() <= chan) it->per_channel.resize(chan + 1, 0);
   if (b.vanish_after_scans && it->per_channel[chan] >= *b.vanish_after_scans) return fail(ENODEV);
@@ -192,60 +202,29 @@ int comedi_data_read(comedi_t* it, unsigned int, unsigned int chan, unsigned int
   return 1;
 }
 
-int comedi_get_cmd_generic_timed(comedi_t* it, unsigned int subdevice, comedi_cmd* cmd,
-                                 unsigned chanlist_len, unsigned scan_period_ns) {
-  const Board& b = of(it);
-  if (!b.commands || !b.generic_timed) return fail(EIO);
-  std::memset(cmd, 0, sizeof *cmd);
-  cmd->subdev = subdevice;
-  cmd->start_src = TRIG_NOW;
-  cmd->scan_begin_src = TRIG_TIMER;
-  cmd->scan_begin_arg = scan_period_ns;
-  cmd->convert_src = TRIG_TIMER;
-  cmd->convert_arg = 10000;
-  cmd->scan_end_src = TRIG_COUNT;
-  cmd->scan_end_arg = chanlist_len;
-  cmd->stop_src = TRIG_COUNT;
-  cmd->stop_arg = 2;
-  cmd->chanlist_len = chanlist_len;
-  return 0;
-}
-
-int comedi_command_test(comedi_t* it, comedi_cmd* cmd) {
-  const Board& b = of(it);
-  ++g_calls.command_tests;
-  if (b.command_test_always > 0) return b.command_test_always;
-  if (cmd->scan_begin_arg < b.min_period_ns) {
-    cmd->scan_begin_arg = b.min_period_ns;
-    return 4;
-  }
-  return 0;
-}
-
-int comedi_command(comedi_t* it, comedi_cmd* cmd) {
-  ++g_calls.commands;
-  g_calls.last_command = *cmd;
-  g_calls.last_chanlist.assign(cmd->chanlist, cmd->chanlist + cmd->chanlist_len);
-  g_calls.last_command.chanlist = nullptr;
-  it->running = true;
-  it->stream_bytes = 0;
-  return 0;
-}
-
-int comedi_cancel(comedi_t* it, unsigned int) {
-  ++g_calls.cancels;
-  it->running = false;
-  return 0;
-}
-
 comedi_calibration_t* comedi_parse_calibration_file(const char*) {
   for (const auto& b : g_boards)
-    if (b.soft_calibrated && b.calibration_file_exists) return &g_calibration;
+    if ((b.soft_calibrated || b.has_caldacs) && b.calibration_file_exists) return &g_calibration;
   return fail(ENOENT), nullptr;
 }
 
-char* comedi_get_default_calibration_path(comedi_t*) {
-  return strdup("/var/lib/comedi/calibrations/fake_das16_comedi0");
+// As comedilib: <driver>_<board>_comedi<minor> under /var/lib/comedi/calibrations.
+char* comedi_get_default_calibration_path(comedi_t* it) {
+  const Board& b = of(it);
+  const std::string minor = b.path.substr(b.path.find_last_not_of("0123456789") + 1);
+  return strdup(("/var/lib/comedi/calibrations/" + b.driver + "_" + b.board + "_comedi" + minor)
+                    .c_str());
+}
+
+// Writes the board's calibration DACs for one channel, range and reference (comedilib's
+// apply_calibration over the parsed file): -1 when the file has no entry for them.
+int comedi_apply_parsed_calibration(comedi_t* it, unsigned int, unsigned int channel,
+                                    unsigned int range, unsigned int aref,
+                                    const comedi_calibration_t* calibration) {
+  const Board& b = of(it);
+  if (!b.has_caldacs || !calibration || !b.calibration_covers) return fail(EINVAL);
+  g_calls.calibrations_applied.push_back(CR_PACK(channel, range, aref));
+  return 0;
 }
 
 void comedi_cleanup_calibration(comedi_calibration_t*) {}
@@ -260,59 +239,18 @@ int comedi_get_softcal_converter(unsigned, unsigned, unsigned, enum comedi_conve
   return fail(EINVAL);
 }
 
-int comedi_get_hardcal_converter(comedi_t* it, unsigned, unsigned, unsigned,
-                                 enum comedi_conversion_direction, comedi_polynomial_t* p) {
-  const Board& b = of(it);
-  if (b.soft_calibrated || !b.hardcal) return fail(EINVAL);
-  *p = *b.hardcal;
+// As comedilib: always the range's nominal line, whatever the board (lib/calib.c). The device
+// does not call it for that reason; it is here so that nothing can rely on a kinder one.
+int comedi_get_hardcal_converter(comedi_t* it, unsigned subdevice, unsigned channel,
+                                 unsigned range, enum comedi_conversion_direction,
+                                 comedi_polynomial_t* p) {
+  const comedi_range* r = comedi_get_range(it, subdevice, channel, range);
+  if (!r) return -1;
+  p->order = 1;
+  p->expansion_origin = 0.0;
+  p->coefficients[0] = r->min;
+  p->coefficients[1] = (r->max - r->min) / comedi_get_maxdata(it, subdevice, channel);
   return 0;
 }
 
 }  // extern "C"
-
-namespace tl::daq::detail {
-
-long comedi_read_stream(comedi_t_struct* it, void* buffer, std::size_t n, int) {
-  Board& b = of(it);
-  if (!it->running) return fail(EINVAL);
-  const std::size_t bps = b.lsampl ? sizeof(lsampl_t) : sizeof(sampl_t);
-  const std::size_t nch = g_calls.last_chanlist.size();
-  const std::size_t scan_bytes = bps * nch;
-  const std::size_t total = scan_bytes * g_calls.last_command.stop_arg;
-  // Faults strike once the stream has delivered k whole scans.
-  auto reached = [&](const std::optional<std::size_t>& k) {
-    return k && it->stream_bytes >= *k * scan_bytes;
-  };
-  if (reached(b.vanish_after_scans)) return fail(ENODEV);
-  if (reached(b.overflow_after_scans)) return fail(EPIPE);
-  if (reached(b.stall_after_scans)) return fail(EAGAIN);
-  if (it->stream_bytes >= total) return 0;
-  std::size_t len = std::min({n, b.chunk_bytes, total - it->stream_bytes});
-  // Stop exactly at a fault's scan boundary so that the fault is seen on the next read.
-  for (const auto* k : {&b.vanish_after_scans, &b.overflow_after_scans, &b.stall_after_scans})
-    if (*k && **k * scan_bytes > it->stream_bytes)
-      len = std::min(len, **k * scan_bytes - it->stream_bytes);
-  auto* out = static_cast<unsigned char*>(buffer);
-  // The byte stream is the little-endian samples in chanlist order, scan after scan; a read may
-  // end in the middle of a sample.
-  unsigned char* sample_bytes = it->sample_bytes;
-  for (std::size_t i = 0; i < len; ++i) {
-    const std::size_t pos = it->stream_bytes + i;
-    const std::size_t byte = pos % bps;
-    if (byte == 0) {
-      const unsigned ch = CR_CHAN(g_calls.last_chanlist[(pos / bps) % nch]);
-      const lsampl_t v = next_sample(it, ch);
-      if (b.lsampl) {
-        std::memcpy(sample_bytes, &v, sizeof v);
-      } else {
-        const auto s = static_cast<sampl_t>(v);
-        std::memcpy(sample_bytes, &s, sizeof s);
-      }
-    }
-    out[i] = sample_bytes[byte];
-  }
-  it->stream_bytes += len;
-  return static_cast<long>(len);
-}
-
-}  // namespace tl::daq::detail

@@ -76,7 +76,9 @@ TEST(ComediFake, RateTheBoardAdjustsIsReportedAndUsed) {
   const Point p = dev.acquire();
   EXPECT_DOUBLE_EQ(p.rate_hz, 50.0);
   ASSERT_FALSE(p.notes.empty());
-  EXPECT_NE(p.notes.back().find("adjusted the scan period"), std::string::npos);
+  EXPECT_NE(p.notes.front().find("adjusted the scan period from 10000000 ns to 20000000 ns"),
+            std::string::npos)
+      << p.notes.front();
   EXPECT_GE(fake::calls().command_tests, 2);  // tested again after the adjustment
 }
 
@@ -88,7 +90,9 @@ TEST(ComediFake, CommandTheBoardNeverAcceptsIsUnsupportedNotALoop) {
   dev.configure(six_channels(10));
   const auto e = expect_acquisition_error([&] { dev.acquire(); });
   EXPECT_EQ(e.kind(), ErrorKind::Unsupported);
-  EXPECT_LE(fake::calls().command_tests, 3);
+  EXPECT_NE(e.words().find("comedi_command_test stage 4"), std::string::npos) << e.words();
+  // comedi_get_cmd_generic_timed tests once (it accepts a 4), the device at most three times.
+  EXPECT_LE(fake::calls().command_tests, 1 + 3);
   EXPECT_EQ(fake::calls().commands, 0);
 }
 
@@ -115,7 +119,7 @@ TEST(ComediFake, BoardWithoutCommandsFallsBackToSoftwareTimedReads) {
 
 TEST(ComediFake, BoardWithoutGenericTimedCommandFallsBackToReads) {
   Board b;
-  b.generic_timed = false;
+  b.scan_begin_srcs = TRIG_EXT;  // scans only on an external signal: nothing comedilib can time
   fake::install(b);
   ComediDevice dev({"/dev/comedi0", "", 2.0});
   dev.configure(six_channels(5, 1000.0));
@@ -123,7 +127,7 @@ TEST(ComediFake, BoardWithoutGenericTimedCommandFallsBackToReads) {
   EXPECT_FALSE(p.hardware_timed);
   EXPECT_EQ(fake::calls().data_reads, 30);
   EXPECT_NE(p.notes.front().find("no generic timed command"), std::string::npos);
-  EXPECT_NE(p.notes.front().find(std::strerror(EIO)), std::string::npos);  // comedilib's words
+  EXPECT_NE(p.notes.front().find(std::strerror(EOPNOTSUPP)), std::string::npos);  // the library's
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // The Comedi device against scripted boards: counts to volts — the ends of the scale, a
-// soft-calibration file, a hardware calibration.
+// soft-calibration file, a board's saved calibration written to its calibration DACs.
 #include <gtest/gtest.h>
 
 #include "common/error.hpp"
@@ -52,7 +52,7 @@ TEST(ComediFake, SoftCalibratedBoardConvertsThroughItsCalibrationPolynomial) {
   ComediDevice dev({"/dev/comedi0", "", 2.0});
   dev.configure(six_channels(10));
   const Point p = dev.acquire();
-  EXPECT_EQ(p.converter, "softcal /var/lib/comedi/calibrations/fake_das16_comedi0");
+  EXPECT_EQ(p.converter, "softcal /var/lib/comedi/calibrations/das16_das-16_comedi0");
   for (std::size_t s = 0; s < 10; ++s) {
     const double x = 30000.0 + static_cast<double>(s) - 32768.0;
     EXPECT_NEAR(p.volts_at(s, 4), 0.01 + 3.0e-4 * x + 1.0e-10 * x * x, 1e-12);
@@ -87,16 +87,60 @@ TEST(ComediFake, NamedCalibrationFileThatCannotBeReadIsAnInputErrorNamingIt) {
   EXPECT_FALSE(dev.is_open());
 }
 
-TEST(ComediFake, HardCalibratedBoardUsesItsHardcalConverter) {
-  Board b;
-  b.hardcal = quadratic(-10.0, 20.0 / 4095.0 * 1.001, 0.0, 0.0);  // a gain 0.1 % off nominal
-  b.hardcal->order = 1;
+TEST(ComediFake, BoardWithCalibrationDacsHasItsSavedCalibrationAppliedForTheRangeAndReference) {
+  // An NI E-series board's driver resets its calibration DACs on attach; comedi_calibrate's
+  // file must be written back for the channels, range and reference in use, every point.
+  fake::install(fake::ni_e_series());
+  ComediDevice dev({"/dev/comedi0", "", 2.0});
+  AcquisitionConfig cfg = six_channels(3);
+  cfg.range = 2;
+  cfg.aref = Aref::Differential;
+  dev.configure(cfg);
+  const Point p = dev.acquire();
+  const std::string file = "/var/lib/comedi/calibrations/ni_pcimio_pci-6035e_comedi0";
+  EXPECT_EQ(p.converter, "linear, calibration " + file + " applied");
+  ASSERT_EQ(fake::calls().calibrations_applied.size(), 6u);
+  for (unsigned k = 0; k < 6; ++k)
+    EXPECT_EQ(fake::calls().calibrations_applied[k], CR_PACK(k, 2, AREF_DIFF));
+  // The notebook keeps a point's notes: they say how its volts were made.
+  EXPECT_EQ(p.notes.back(), "volts: " + p.converter);
+  // Set by the DACs, read on the nominal line (±0.5 V, 16 bits); exact up to one multiply-divide.
+  EXPECT_NEAR(p.volts_at(2, 3), linear_volts(302, -0.5, 0.5, 65535), 1e-12);
+}
+
+TEST(ComediFake, BoardWithCalibrationDacsButNoSavedCalibrationSaysItIsUncalibrated) {
+  Board b = fake::ni_e_series();
+  b.calibration_file_exists = false;
   fake::install(b);
   ComediDevice dev({"/dev/comedi0", "", 2.0});
   dev.configure(six_channels(3));
   const Point p = dev.acquire();
-  EXPECT_EQ(p.converter, "hardcal");
-  EXPECT_NEAR(p.volts_at(2, 3), -10.0 + 20.0 / 4095.0 * 1.001 * 302.0, 1e-12);
+  EXPECT_NE(p.converter.find("uncalibrated"), std::string::npos) << p.converter;
+  EXPECT_NE(p.converter.find("comedi_calibrate -f /dev/comedi0"), std::string::npos);
+  EXPECT_TRUE(fake::calls().calibrations_applied.empty());
+  EXPECT_EQ(p.notes.back(), "volts: " + p.converter);
+}
+
+TEST(ComediFake, SavedCalibrationWithoutTheRangeInUseIsNotPassedOffAsApplied) {
+  Board b = fake::ni_e_series();
+  b.calibration_covers = false;
+  fake::install(b);
+  ComediDevice dev({"/dev/comedi0", "", 2.0});
+  dev.configure(six_channels(3));
+  const Point p = dev.acquire();
+  EXPECT_NE(p.converter.find("has no entry for every channel"), std::string::npos) << p.converter;
+}
+
+TEST(ComediFake, BoardWithoutCalibrationDacsIsLinearNotHardcal) {
+  // comedilib's comedi_get_hardcal_converter succeeds with the nominal line on every board (the
+  // fake's too), so "hardcal" would claim a calibration that never happened.
+  fake::install(fake::das16());
+  ComediDevice dev({"/dev/comedi0", "", 2.0});
+  dev.configure(six_channels(3));
+  const Point p = dev.acquire();
+  EXPECT_EQ(p.converter, "linear");
+  EXPECT_TRUE(fake::calls().calibrations_applied.empty());
+  EXPECT_NEAR(p.volts_at(2, 3), linear_volts(302, -10, 10, 4095), 1e-12);
 }
 
 }  // namespace
