@@ -59,9 +59,10 @@ std::size_t scans_taken(const comedi_t* it, std::uint64_t t) {
   return static_cast<std::size_t>((t - *it->started) / it->scan_ns);
 }
 
+// Unplugged while the scan after the k-th is being taken: the k scans are in the buffer.
 bool detached_at(const comedi_t* it, std::uint64_t t) {
   const Board& b = of(const_cast<comedi_t*>(it));
-  return b.vanish_after_scans && scans_taken(it, t) >= *b.vanish_after_scans;
+  return b.vanish_after_scans && scans_taken(it, t) > *b.vanish_after_scans;
 }
 
 // The scans the board really took by t: a stop count, an overflow or a stalled clock ends them.

@@ -103,6 +103,7 @@ TEST(ComediFake, BoardWithCalibrationDacsHasItsSavedCalibrationAppliedForTheRang
   for (unsigned k = 0; k < 6; ++k)
     EXPECT_EQ(fake::calls().calibrations_applied[k], CR_PACK(k, 2, AREF_DIFF));
   // The notebook keeps a point's notes: they say how its volts were made.
+  ASSERT_FALSE(p.notes.empty());
   EXPECT_EQ(p.notes.back(), "volts: " + p.converter);
   // Set by the DACs, read on the nominal line (±0.5 V, 16 bits); exact up to one multiply-divide.
   EXPECT_NEAR(p.volts_at(2, 3), linear_volts(302, -0.5, 0.5, 65535), 1e-12);
@@ -118,6 +119,7 @@ TEST(ComediFake, BoardWithCalibrationDacsButNoSavedCalibrationSaysItIsUncalibrat
   EXPECT_NE(p.converter.find("uncalibrated"), std::string::npos) << p.converter;
   EXPECT_NE(p.converter.find("comedi_calibrate -f /dev/comedi0"), std::string::npos);
   EXPECT_TRUE(fake::calls().calibrations_applied.empty());
+  ASSERT_FALSE(p.notes.empty());
   EXPECT_EQ(p.notes.back(), "volts: " + p.converter);
 }
 
