@@ -46,7 +46,8 @@ struct Point {
   std::vector<std::uint32_t> raw;                   // counts
   std::vector<double> volts;  // counts through the board's converter (calibrated if it has one)
   std::vector<ChannelStats> stats;  // one per channel, filled by summarize()
-  std::string converter;           // how counts became volts: "softcal <file>", "hardcal", "linear"
+  std::string converter;  // how counts became volts: "softcal <file>", "linear, calibration <file>
+                          // applied", "linear", or why they are uncalibrated
   std::vector<std::string> notes;  // what the board adjusted or the device noticed (rate, timing)
 
   std::size_t n_channels() const { return channels.size(); }
