@@ -26,7 +26,8 @@ void ScanConversion::finish(Point& point) const {
 BoardCalibration::BoardCalibration(comedi_t* dev, unsigned subdevice_flags,
                                    const ComediOptions& options)
     : soft_calibrated_((subdevice_flags & SDF_SOFT_CALIBRATED) != 0),
-      has_caldacs_(!soft_calibrated_ && comedi_find_subdevice_by_type(dev, COMEDI_SUBD_CALIB, 0) >= 0),
+      has_caldacs_(!soft_calibrated_ &&
+                   comedi_find_subdevice_by_type(dev, COMEDI_SUBD_CALIB, 0) >= 0),
       device_(options.path) {
   if (!soft_calibrated_ && !has_caldacs_) return;  // trimmed by potentiometers, like the DAS-16
   path_ = options.calibration_file;
@@ -83,23 +84,22 @@ ScanConversion BoardCalibration::conversion(comedi_t* dev, unsigned subdevice,
       calibrated = c.polynomial;
     } else if (has_caldacs_ && parsed_) {
       // Writing the same DAC values again for the next point changes nothing on the board.
-      calibrated = comedi_apply_parsed_calibration(dev, subdevice, ch, config.range, aref,
-                                                   parsed_) == 0;
+      calibrated =
+          comedi_apply_parsed_calibration(dev, subdevice, ch, config.range, aref, parsed_) == 0;
     }
     all = all && calibrated;
     any = any || calibrated;
     out.channels.push_back(c);
   }
   if (soft_calibrated_)
-    out.description =
-        all ? "softcal " + path_
-            : uncalibrated(any ? "softcal (some channels) " : "linear ", path_, parsed_ != nullptr,
-                           "comedi_soft_calibrate", device_);
+    out.description = all ? "softcal " + path_
+                          : uncalibrated(any ? "softcal (some channels) " : "linear ", path_,
+                                         parsed_ != nullptr, "comedi_soft_calibrate", device_);
   else if (has_caldacs_)
-    out.description = all ? "linear, calibration " + path_ + " applied"
-                          : uncalibrated(any ? "linear, calibration applied to some channels "
-                                             : "linear ",
-                                         path_, parsed_ != nullptr, "comedi_calibrate", device_);
+    out.description =
+        all ? "linear, calibration " + path_ + " applied"
+            : uncalibrated(any ? "linear, calibration applied to some channels " : "linear ", path_,
+                           parsed_ != nullptr, "comedi_calibrate", device_);
   else
     out.description = "linear";
   return out;

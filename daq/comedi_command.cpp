@@ -77,8 +77,8 @@ void use_tested_scan_period(const comedi_cmd& cmd, unsigned period_ns, Point& p)
   if (period == static_cast<double>(period_ns)) return;
   p.rate_hz = 1e9 / period;
   p.notes.push_back("the board adjusted the scan period from " + std::to_string(period_ns) +
-                    " ns to " + std::to_string(std::llround(period)) + " ns (" + short_number(p.rate_hz) +
-                    " Hz instead of " + short_number(asked_hz) + " Hz)");
+                    " ns to " + std::to_string(std::llround(period)) + " ns (" +
+                    short_number(p.rate_hz) + " Hz instead of " + short_number(asked_hz) + " Hz)");
 }
 
 // Makes the kernel's buffer hold the whole point when the board's limit allows (it never
@@ -261,11 +261,11 @@ Point ComediDevice::acquire_by_command(std::stop_token stop, const ProgressCallb
   // The rate is fine but the multiplexer cannot follow the list: reads can.
   if (tested.stage == 5) return by_reads(detail::refusal(tested));
   if (tested.stage != 0)
-    throw AcquisitionError(ErrorKind::Unsupported, options_.path, "comedi_command_test",
-                           detail::refusal(tested),
-                           "The board refused a timed acquisition of " +
-                               std::to_string(acq_.channels.size()) + " channels at " +
-                               short_number(acq_.rate_hz) + " Hz; try fewer channels or a lower rate");
+    throw AcquisitionError(
+        ErrorKind::Unsupported, options_.path, "comedi_command_test", detail::refusal(tested),
+        "The board refused a timed acquisition of " + std::to_string(acq_.channels.size()) +
+            " channels at " + short_number(acq_.rate_hz) +
+            " Hz; try fewer channels or a lower rate");
   if (cmd.stop_src != TRIG_COUNT || cmd.stop_arg != acq_.scans)
     throw AcquisitionError(ErrorKind::Unsupported, options_.path, "comedi_command_test",
                            "the board cannot stop after " + std::to_string(acq_.scans) + " scans",
@@ -276,12 +276,13 @@ Point ComediDevice::acquire_by_command(std::stop_token stop, const ProgressCallb
   const detail::ScanConversion conv = calibration_->conversion(dev_, subdevice_, acq_, info_);
   p.converter = conv.description;
   const std::size_t sample_bytes = (flags_ & SDF_LSAMPL) ? sizeof(lsampl_t) : sizeof(sampl_t);
-  const Stream stream{dev_,
-                      subdevice_,
-                      options_.path,
-                      sample_bytes,
-                      options_.timeout_s,
-                      enlarge_buffer(dev_, subdevice_, acq_.scans * chanlist.size() * sample_bytes)};
+  const Stream stream{
+      dev_,
+      subdevice_,
+      options_.path,
+      sample_bytes,
+      options_.timeout_s,
+      enlarge_buffer(dev_, subdevice_, acq_.scans * chanlist.size() * sample_bytes)};
 
   p.started = std::chrono::system_clock::now();
   const auto wall0 = std::chrono::steady_clock::now();

@@ -1,4 +1,5 @@
-// The board's verdict on a command: comedi_command_test's passes, its stage and the fields it changed.
+// The board's verdict on a command: comedi_command_test's passes, its stage and the fields it
+// changed.
 #include "daq/comedi_command_test.hpp"
 
 #include "daq/comedi_terms.hpp"

@@ -12,7 +12,8 @@ namespace tl::daq::detail {
 // 4 arguments it had to adjust (timer rounding); 5 the channel list.
 struct CommandTestResult {
   int stage = 0;
-  std::string adjusted;  // every field the board changed over all passes: "convert_arg 8333 → 15000"
+  std::string
+      adjusted;  // every field the board changed over all passes: "convert_arg 8333 → 15000"
 };
 
 // Runs comedi_command_test until it returns 0 (at most three passes: demo/cmd.c takes two, a

@@ -212,8 +212,8 @@ comedi_calibration_t* comedi_parse_calibration_file(const char*) {
 char* comedi_get_default_calibration_path(comedi_t* it) {
   const Board& b = of(it);
   const std::string minor = b.path.substr(b.path.find_last_not_of("0123456789") + 1);
-  return strdup(("/var/lib/comedi/calibrations/" + b.driver + "_" + b.board + "_comedi" + minor)
-                    .c_str());
+  return strdup(
+      ("/var/lib/comedi/calibrations/" + b.driver + "_" + b.board + "_comedi" + minor).c_str());
 }
 
 // Writes the board's calibration DACs for one channel, range and reference (comedilib's
@@ -241,9 +241,8 @@ int comedi_get_softcal_converter(unsigned, unsigned, unsigned, enum comedi_conve
 
 // As comedilib: always the range's nominal line, whatever the board (lib/calib.c). The device
 // does not call it for that reason; it is here so that nothing can rely on a kinder one.
-int comedi_get_hardcal_converter(comedi_t* it, unsigned subdevice, unsigned channel,
-                                 unsigned range, enum comedi_conversion_direction,
-                                 comedi_polynomial_t* p) {
+int comedi_get_hardcal_converter(comedi_t* it, unsigned subdevice, unsigned channel, unsigned range,
+                                 enum comedi_conversion_direction, comedi_polynomial_t* p) {
   const comedi_range* r = comedi_get_range(it, subdevice, channel, range);
   if (!r) return -1;
   p->order = 1;

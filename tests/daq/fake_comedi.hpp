@@ -31,22 +31,22 @@ struct Board {
 
   // What the driver's command test accepts, stage by stage (comedi_command_test returns the
   // first stage that fails, after adjusting what it can, as the kernel drivers do).
-  unsigned start_srcs = TRIG_NOW | TRIG_INT;       // stage 1: the trigger sources offered
-  unsigned scan_begin_srcs = TRIG_TIMER;           //   das16: TRIG_FOLLOW only
-  unsigned convert_srcs = TRIG_TIMER;              //
-  unsigned stop_srcs = TRIG_COUNT | TRIG_NONE;     //
-  unsigned ai_speed_ns = 0;   // stage 3: convert_arg ≥ this, a timed scan ≥ this × channels
-  unsigned min_period_ns = 0; // stage 3: a timed scan ≥ this too
-  unsigned timer_ns = 1;      // stage 4: timers tick in multiples of this (rounded to nearest)
+  unsigned start_srcs = TRIG_NOW | TRIG_INT;    // stage 1: the trigger sources offered
+  unsigned scan_begin_srcs = TRIG_TIMER;        //   das16: TRIG_FOLLOW only
+  unsigned convert_srcs = TRIG_TIMER;           //
+  unsigned stop_srcs = TRIG_COUNT | TRIG_NONE;  //
+  unsigned ai_speed_ns = 0;    // stage 3: convert_arg ≥ this, a timed scan ≥ this × channels
+  unsigned min_period_ns = 0;  // stage 3: a timed scan ≥ this too
+  unsigned timer_ns = 1;       // stage 4: timers tick in multiples of this (rounded to nearest)
   bool consecutive_channels = false;  // stage 5: channels count upwards, all at one range
   int command_test_always = 0;        // > 0: comedi_command_test never converges, returns this
 
   // How a running command's samples reach the kernel's buffer (and so poll and read).
-  bool honours_wake_eos = true;      // TRIG_WAKE_EOS hands each scan over as it ends
-  std::size_t fifo_half_samples = 0; // otherwise samples come in batches of this many (0: each)
-  bool flushes_at_end = true;        // the last partial batch comes when the command ends
-  std::uint64_t tick_ns = 0;         // data is moved only on a timer of this period (das16 DMA)
-  unsigned buffer_bytes = 2048 * 1024;       // comedi_get_buffer_size (the kernel's default)
+  bool honours_wake_eos = true;         // TRIG_WAKE_EOS hands each scan over as it ends
+  std::size_t fifo_half_samples = 0;    // otherwise samples come in batches of this many (0: each)
+  bool flushes_at_end = true;           // the last partial batch comes when the command ends
+  std::uint64_t tick_ns = 0;            // data is moved only on a timer of this period (das16 DMA)
+  unsigned buffer_bytes = 2048 * 1024;  // comedi_get_buffer_size (the kernel's default)
   unsigned max_buffer_bytes = 20480 * 1024;  // comedi_get_max_buffer_size
   bool busy_elsewhere = false;  // another program runs a command: comedi_command fails EBUSY
 
@@ -82,8 +82,8 @@ struct Calls {
   int oor_behavior = -1;  // last comedi_set_global_oor_behavior argument
   comedi_cmd last_command{};
   std::vector<unsigned> last_chanlist;
-  std::vector<unsigned> data_read_chanspecs;  // CR_PACK(chan, range, aref) of each data read
-  std::vector<unsigned> data_read_settle_ns;  // the settling wait of each data read (0: none)
+  std::vector<unsigned> data_read_chanspecs;   // CR_PACK(chan, range, aref) of each data read
+  std::vector<unsigned> data_read_settle_ns;   // the settling wait of each data read (0: none)
   std::vector<unsigned> calibrations_applied;  // CR_PACK(chan, range, aref) of each application
   std::vector<unsigned> buffer_sizes_set;      // comedi_set_buffer_size arguments
   double board_time_s = 0.0;  // the fake's clock: how long the board took, waits included

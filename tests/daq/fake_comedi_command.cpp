@@ -102,7 +102,8 @@ std::size_t bytes_in_buffer(const comedi_t* it, std::uint64_t t) {
 // comedi_poll: readable when the buffer holds unread bytes or the command no longer runs (an
 // overflow ends it; so does its stop count once everything is in the buffer).
 bool readable_at(const comedi_t* it, std::uint64_t t) {
-  const std::size_t stop_bytes = g_calls.last_command.stop_arg * n_chan() * sample_size(of(const_cast<comedi_t*>(it)));
+  const std::size_t stop_bytes =
+      g_calls.last_command.stop_arg * n_chan() * sample_size(of(const_cast<comedi_t*>(it)));
   return bytes_in_buffer(it, t) > it->delivered_bytes || overflowed_at(it, t) ||
          (complete_at(it, t) && bytes_in_buffer(it, t) == stop_bytes);
 }
@@ -120,7 +121,8 @@ std::optional<std::uint64_t> earliest(std::uint64_t from, std::uint64_t to, Pred
 
 comedi_t* handle(int fd) {
   const auto found = g_handles.find(fd);
-  if (found == g_handles.end()) throw std::logic_error("poll or read on a file the fake did not open");
+  if (found == g_handles.end())
+    throw std::logic_error("poll or read on a file the fake did not open");
   return found->second;
 }
 
@@ -193,9 +195,11 @@ int comedi_command_test(comedi_t* it, comedi_cmd* cmd) {
   ok = exactly(cmd->scan_end_arg, cmd->chanlist_len) && ok;
   if (cmd->scan_begin_src == TRIG_FOLLOW) ok = exactly(cmd->scan_begin_arg, 0) && ok;
   if (cmd->scan_begin_src == TRIG_TIMER)
-    ok = at_least(cmd->scan_begin_arg, std::max(b.ai_speed_ns * cmd->chanlist_len, b.min_period_ns)) &&
+    ok = at_least(cmd->scan_begin_arg,
+                  std::max(b.ai_speed_ns * cmd->chanlist_len, b.min_period_ns)) &&
          ok;
-  if (cmd->convert_src == TRIG_TIMER) ok = at_least(cmd->convert_arg, std::max(b.ai_speed_ns, 1u)) && ok;
+  if (cmd->convert_src == TRIG_TIMER)
+    ok = at_least(cmd->convert_arg, std::max(b.ai_speed_ns, 1u)) && ok;
   if (cmd->stop_src == TRIG_COUNT) ok = at_least(cmd->stop_arg, 1) && ok;
   if (cmd->stop_src == TRIG_NONE) ok = exactly(cmd->stop_arg, 0) && ok;
   if (!ok) return 3;

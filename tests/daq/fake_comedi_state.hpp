@@ -23,7 +23,7 @@ struct comedi_t_struct {
 namespace tl::daq::fake {
 
 extern Calls g_calls;
-extern std::uint64_t g_now_ns;  // the fake's clock; only poll's waits move it
+extern std::uint64_t g_now_ns;              // the fake's clock; only poll's waits move it
 extern std::map<int, comedi_t*> g_handles;  // the open handles by their file descriptor
 
 int fail(int e);  // sets comedi_errno and errno, returns -1

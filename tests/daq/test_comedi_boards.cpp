@@ -1,6 +1,6 @@
 // The Comedi device against the fake's DAS-16, NI E-series and cb_pcidas boards: the scan rate a
-// board really runs, a channel list it refuses, how its data arrives, a board unplugged, a
-// command left running, a start that waits for a trigger, the kernel's buffer.
+// board really runs, a channel list it refuses, how its data arrives, a command left running, a
+// start that waits for a trigger, the kernel's buffer.
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -123,25 +123,6 @@ TEST(ComediBoards, BoardThatIgnoresWakeEosIsWaitedForUntilItsFifoIsHalfFull) {
   const Point p = dev.acquire();
   EXPECT_EQ(p.raw.size(), 600u);
   EXPECT_GE(fake::calls().board_time_s, 6.0);
-}
-
-TEST(ComediBoards, UnpluggedBoardIsDeviceGoneAtOnceNotATimeoutAndItsHandleIsClosed) {
-  // Once detached, the kernel's poll answers with an empty mask: read is never reached, so
-  // only asking the driver tells a dead board from a slow one.
-  Board b = fake::ni_e_series();
-  b.vanish_after_scans = 12;
-  fake::install(b);
-  ComediDevice dev({"/dev/comedi0", "", 2.0});
-  dev.configure(six_channels(100, 100.0));
-  const auto e = expect_acquisition_error([&] { dev.acquire(); });
-  EXPECT_EQ(e.kind(), ErrorKind::DeviceGone);
-  EXPECT_EQ(e.words(), std::strerror(ENODEV));
-  EXPECT_NE(e.operation().find("after 12 of 100 scans"), std::string::npos) << e.operation();
-  EXPECT_FALSE(dev.is_open());
-  EXPECT_EQ(fake::calls().opens, fake::calls().closes);
-  // Unplugged during scan 13 (0.12 to 0.13 s) and noticed within one 100 ms wait, not after
-  // the 2 s of slack.
-  EXPECT_LE(fake::calls().board_time_s, 0.13 + 0.1 + 1e-9);
 }
 
 TEST(ComediBoards, ProgressCallbackThatThrowsLeavesTheBoardIdleForTheNextPoint) {

@@ -35,7 +35,9 @@ TEST(ComediFake, OverflowMidPointDiscardsThePointCancelsAndTheNextPointWorks) {
   EXPECT_EQ(fake::calls().commands, 2);
 }
 
-TEST(ComediFake, DeviceVanishingMidCommandIsDeviceGoneAndCanBeReopened) {
+TEST(ComediFake, DeviceVanishingMidCommandIsDeviceGoneAtOnceAndCanBeReopened) {
+  // Once detached, the kernel's poll answers with an empty mask: read (which would say ENODEV)
+  // is never reached, so only asking the driver tells a dead board from a slow one.
   Board b;
   b.vanish_after_scans = 12;
   fake::install(b);
@@ -44,7 +46,12 @@ TEST(ComediFake, DeviceVanishingMidCommandIsDeviceGoneAndCanBeReopened) {
   const auto e = expect_acquisition_error([&] { dev.acquire(); });
   EXPECT_EQ(e.kind(), ErrorKind::DeviceGone);
   EXPECT_EQ(e.words(), std::strerror(ENODEV));
+  EXPECT_NE(e.operation().find("after 12 of 100 scans"), std::string::npos) << e.operation();
   EXPECT_FALSE(dev.is_open());  // the dead handle was closed
+  EXPECT_EQ(fake::calls().opens, fake::calls().closes);
+  // Unplugged during scan 13 (0.12 to 0.13 s at 100 Hz) and noticed within one 100 ms wait,
+  // not after the 2 s of slack.
+  EXPECT_LE(fake::calls().board_time_s, 0.13 + 0.1 + 1e-9);
 
   // Plugged back in: the same object acquires again.
   fake::board().vanish_after_scans.reset();
