@@ -261,11 +261,14 @@ Point ComediDevice::acquire_by_command(std::stop_token stop, const ProgressCallb
   // The rate is fine but the multiplexer cannot follow the list: reads can.
   if (tested.stage == 5) return by_reads(detail::refusal(tested));
   if (tested.stage != 0)
-    throw AcquisitionError(
-        ErrorKind::Unsupported, options_.path, "comedi_command_test", detail::refusal(tested),
-        "The board refused a timed acquisition of " + std::to_string(acq_.channels.size()) +
-            " channels at " + short_number(acq_.rate_hz) +
-            " Hz; try fewer channels or a lower rate");
+    // Stages 3 and 4 are the board's limits on timing; 1 and 2 a command it cannot run at all.
+    throw AcquisitionError(ErrorKind::Unsupported, options_.path, "comedi_command_test",
+                           detail::refusal(tested),
+                           tested.stage >= 3 ? "The board refused a timed acquisition of " +
+                                                   std::to_string(acq_.channels.size()) +
+                                                   " channels at " + short_number(acq_.rate_hz) +
+                                                   " Hz; try fewer channels or a lower rate"
+                                             : advice_for(ErrorKind::Unsupported, options_.path));
   if (cmd.stop_src != TRIG_COUNT || cmd.stop_arg != acq_.scans)
     throw AcquisitionError(ErrorKind::Unsupported, options_.path, "comedi_command_test",
                            "the board cannot stop after " + std::to_string(acq_.scans) + " scans",

@@ -12,8 +12,8 @@ namespace tl::daq::detail {
 // 4 arguments it had to adjust (timer rounding); 5 the channel list.
 struct CommandTestResult {
   int stage = 0;
-  std::string
-      adjusted;  // every field the board changed over all passes: "convert_arg 8333 → 15000"
+  // Every field the board changed over all passes: "convert_arg 8333 → 15000, ...".
+  std::string adjusted;
 };
 
 // Runs comedi_command_test until it returns 0 (at most three passes: demo/cmd.c takes two, a
@@ -21,8 +21,8 @@ struct CommandTestResult {
 // fails (comedi_errno: EBUSY, ENODEV, ...).
 CommandTestResult test_command(comedi_t* dev, comedi_cmd& cmd, const std::string& device);
 
-// What a stage of comedi_command_test means, for a person: "the board cannot scan this channel
-// list (stage 5)".
+// What the board refused, for a person: "the board cannot scan this channel list (...)
+// (comedi_command_test stage 5)", with the fields it changed.
 std::string refusal(const CommandTestResult& result);
 
 }  // namespace tl::daq::detail

@@ -20,7 +20,7 @@ struct ComediOptions {
   std::string path = "/dev/comedi0";
   std::string
       calibration_file;    // for soft-calibrated boards; "" = comedi_get_default_calibration_path
-  double timeout_s = 2.0;  // longest wait for data beyond one scan period before Timeout
+  double timeout_s = 2.0;  // wait for data beyond what the rate and a FIFO account for, then Timeout
 };
 
 // The analog-input subdevice of one Comedi board. Acquisition is board-timed by command when the
