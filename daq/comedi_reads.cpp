@@ -16,10 +16,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The multiplexer's settling time before each software-timed conversion. Multiplexed 12- and
-// 16-bit boards settle to their resolution in 2 to 10 µs from a low-impedance source such as the
-// dynamometer's bridge amplifiers (the DAS-16 converts in 15 µs, NI E boards in 5); 20 µs covers
-// them with margin and costs 0.12 ms a scan of six channels, nothing at software-timed rates.
+// The multiplexer's settling time before each software-timed conversion. A switched channel
+// settles in a few µs from a low-impedance source such as the dynamometer's bridge amplifiers,
+// and the boards convert in 5 (NI E) to 15 µs (DAS-16); 20 µs is a generous margin (the
+// kernel's INSN_WAIT accepts less than 100 µs) and costs 0.12 ms a scan of six channels,
+// nothing at software-timed rates.
 constexpr unsigned kSettlingNs = 20'000;
 
 // Sleeps until `due`, waking often enough to notice a stop request; false when one came.
