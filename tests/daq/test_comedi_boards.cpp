@@ -1,6 +1,6 @@
 // The Comedi device against the fake's DAS-16, NI E-series and cb_pcidas boards: the scan rate a
 // board really runs, a channel list it refuses, how its data arrives, a command left running, a
-// start that waits for a trigger, the kernel's buffer.
+// start that waits for a trigger, the kernel's buffer grown to the point.
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -173,20 +173,6 @@ TEST(ComediBoards, KernelBufferGrowsToHoldThePointUpToItsLimit) {
   ASSERT_EQ(fake::calls().buffer_sizes_set.size(), 1u);
   EXPECT_EQ(fake::calls().buffer_sizes_set[0], 100u * 1024u);
   EXPECT_EQ(fake::board().buffer_bytes, 100u * 1024u);
-}
-
-TEST(ComediBoards, OverflowAdviceAsksForMoreBufferThanTheBoardHas) {
-  Board b = fake::ni_e_series();
-  b.overflow_after_scans = 30;
-  fake::install(b);
-  ComediDevice dev({"/dev/comedi0", "", 2.0});
-  dev.configure(six_channels(100));
-  const auto e = expect_acquisition_error([&] { dev.acquire(); });
-  EXPECT_EQ(e.kind(), ErrorKind::Overflow);
-  // The kernel's default 2048 kB, so the advice asks for four times as much, never 1024 kB.
-  EXPECT_NE(e.advice().find("it holds 2048 kB now, so ask for 8192"), std::string::npos)
-      << e.advice();
-  EXPECT_EQ(e.advice().find("--read-buffer 1024"), std::string::npos);
 }
 
 }  // namespace

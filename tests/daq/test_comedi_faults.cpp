@@ -26,6 +26,11 @@ TEST(ComediFake, OverflowMidPointDiscardsThePointCancelsAndTheNextPointWorks) {
   EXPECT_EQ(e.words(), std::strerror(EPIPE));
   EXPECT_NE(e.operation().find("after 30 of 100 scans"), std::string::npos);
   EXPECT_NE(e.advice().find("lower the rate"), std::string::npos);
+  // The kernel's default buffer is 2048 kB: the advice asks for four times as much, never for
+  // the 1024 kB that would shrink it.
+  EXPECT_NE(e.advice().find("it holds 2048 kB now, so ask for 8192"), std::string::npos)
+      << e.advice();
+  EXPECT_EQ(e.advice().find("--read-buffer 1024"), std::string::npos);
   EXPECT_GE(fake::calls().cancels, 1);
   EXPECT_TRUE(dev.is_open());  // an overflow does not lose the board
 
