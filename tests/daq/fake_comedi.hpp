@@ -31,10 +31,11 @@ struct Board {
 
   // What the driver's command test accepts, stage by stage (comedi_command_test returns the
   // first stage that fails, after adjusting what it can, as the kernel drivers do).
-  unsigned start_srcs = TRIG_NOW | TRIG_INT;    // stage 1: the trigger sources offered
-  unsigned scan_begin_srcs = TRIG_TIMER;        //   das16: TRIG_FOLLOW only
-  unsigned convert_srcs = TRIG_TIMER;           //
-  unsigned stop_srcs = TRIG_COUNT | TRIG_NONE;  //
+  // Stage 1: the trigger sources offered (a non-burst das16 offers scan_begin TRIG_FOLLOW only).
+  unsigned start_srcs = TRIG_NOW | TRIG_INT;
+  unsigned scan_begin_srcs = TRIG_TIMER;
+  unsigned convert_srcs = TRIG_TIMER;
+  unsigned stop_srcs = TRIG_COUNT | TRIG_NONE;
   unsigned ai_speed_ns = 0;    // stage 3: convert_arg ≥ this, a timed scan ≥ this × channels
   unsigned min_period_ns = 0;  // stage 3: a timed scan ≥ this too
   unsigned timer_ns = 1;       // stage 4: timers tick in multiples of this (rounded to nearest)
