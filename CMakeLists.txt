@@ -38,6 +38,9 @@ find_package(OpenSSL REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(COMEDI IMPORTED_TARGET comedilib)
+# The BIEM's dense LU: LAPACK on OpenBLAS, its OpenMP build (libopenblas-openmp-dev), so that its
+# threads are the same libgomp pool as the assembly's, never two pools competing for the cores.
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 if(TL_BUILD_GUI)
   find_package(Qt5 REQUIRED COMPONENTS Widgets Svg)
   # Debian's Qt5Qwt6.pc asks for Qt5OpenGL, which Qwt's plots do not need: find Qwt directly.

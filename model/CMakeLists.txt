@@ -22,6 +22,7 @@ add_library(tl_model STATIC
   biem/coefficients.cpp
   biem/images.cpp
   biem/influence.cpp
+  biem/mirror_symmetry.cpp
   biem/pressure_forces.cpp
   biem/solver.cpp
   biem/surface_velocity.cpp
@@ -30,6 +31,7 @@ add_library(tl_model STATIC
   prediction/vehicle_prediction.cpp
 )
 target_link_libraries(tl_model PUBLIC tl_common Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_link_libraries(tl_model PRIVATE PkgConfig::OPENBLAS)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(tl_model PUBLIC OpenMP::OpenMP_CXX)
 endif()

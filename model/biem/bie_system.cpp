@@ -17,40 +17,88 @@ Influence influence_at(const Vector3d& p, const FlatPanel& panel, double far_rat
   return influence(p, panel);
 }
 
+// One row of the full equations at field point p = centroid of panel i: matrix_row(j) = 2π δ_ij
+// − D_ij and source_row(j) = S_ij, each with panel j's wall image when there is one.
+void full_row(const Mesh& mesh, const WallImages& images, int i, double far,
+              Eigen::RowVectorXd& matrix_row, Eigen::RowVectorXd& source_row) {
+  const int n = mesh.size();
+  const std::vector<FlatPanel>& panels = mesh.flat_panels();
+  const Vector3d& p = mesh.panel(i).centroid;
+  for (int j = 0; j < n; ++j) {
+    Influence c = influence_at(p, panels[j], far);
+    // The collocation point lies on its own panel: principal value of the dipole is 0.
+    if (i == j) c.dipole = 0.0;
+    if (!images.empty()) {
+      const Influence w = influence_at(p, images.panels()[j], far);
+      c.source += w.source;
+      c.dipole += w.dipole;
+    }
+    matrix_row(j) = (i == j ? 2.0 * std::numbers::pi : 0.0) - c.dipole;
+    source_row(j) = c.source;
+  }
+}
+
 }  // namespace
 
 BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::MatrixXd& sigma,
                    const AssemblyOptions& options) {
   const int n = mesh.size();
-  const std::vector<FlatPanel>& panels = mesh.flat_panels();
-  const std::vector<FlatPanel>& mirrored = images.panels();
-  const bool wall = !images.empty();
-  const double far = options.far_field_ratio;
-  const int m = static_cast<int>(sigma.cols());
-
   BieSystem system;
   system.matrix.resize(n, n);
-  system.rhs.setZero(n, m);
+  system.rhs.setZero(n, sigma.cols());
   // Rows are independent: each thread owns whole rows (field points).
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < n; ++i) {
-    const Vector3d& p = mesh.panel(i).centroid;
-    Eigen::RowVectorXd source_row(n);
-    for (int j = 0; j < n; ++j) {
-      Influence c = influence_at(p, panels[j], far);
-      // The collocation point lies on its own panel: principal value of the dipole is 0.
-      if (i == j) c.dipole = 0.0;
-      if (wall) {
-        const Influence w = influence_at(p, mirrored[j], far);
-        c.source += w.source;
-        c.dipole += w.dipole;
-      }
-      system.matrix(i, j) = (i == j ? 2.0 * std::numbers::pi : 0.0) - c.dipole;
-      source_row(j) = c.source;
+#pragma omp parallel
+  {
+    Eigen::RowVectorXd matrix_row(n), source_row(n);
+#pragma omp for schedule(dynamic, 16)
+    for (int i = 0; i < n; ++i) {
+      full_row(mesh, images, i, options.far_field_ratio, matrix_row, source_row);
+      system.matrix.row(i) = matrix_row;
+      system.rhs.row(i) = -source_row * sigma;
     }
-    system.rhs.row(i) = -source_row * sigma;
   }
   return system;
+}
+
+MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
+                                    const MirrorMap& map, const MirrorSplit& sigma,
+                                    const AssemblyOptions& options) {
+  const int n = mesh.size();
+  const auto ne = static_cast<int>(map.even_panels.size());
+  const auto no = static_cast<int>(map.odd_panels.size());
+  MirroredBieSystem s;
+  s.even.matrix.setZero(ne, ne);
+  s.even.rhs.resize(ne, sigma.even.cols());
+  s.odd.matrix.setZero(no, no);
+  s.odd.rhs.resize(no, sigma.odd.cols());
+  // Only the representatives' rows are computed: the mirrored rows are the same numbers
+  // permuted. Each full row is folded onto the even and the odd unknowns.
+#pragma omp parallel
+  {
+    Eigen::RowVectorXd matrix_row(n), source_row(n);
+    Eigen::RowVectorXd even_source(ne), odd_source(no);
+#pragma omp for schedule(dynamic, 8)
+    for (int r = 0; r < ne; ++r) {
+      const int i = map.even_panels[static_cast<std::size_t>(r)];
+      full_row(mesh, images, i, options.far_field_ratio, matrix_row, source_row);
+      even_source.setZero();
+      for (int j = 0; j < n; ++j) {
+        s.even.matrix(r, map.even_of[j]) += matrix_row(j);
+        even_source(map.even_of[j]) += source_row(j);
+      }
+      s.even.rhs.row(r) = -even_source * sigma.even;
+      const int o = map.odd_of[i];
+      if (o < 0) continue;  // a panel that is its own mirror carries no odd unknown
+      odd_source.setZero();
+      for (int j = 0; j < n; ++j) {
+        if (map.odd_of[j] < 0) continue;
+        s.odd.matrix(o, map.odd_of[j]) += map.odd_sign[j] * matrix_row(j);
+        odd_source(map.odd_of[j]) += map.odd_sign[j] * source_row(j);
+      }
+      s.odd.rhs.row(o) = -odd_source * sigma.odd;
+    }
+  }
+  return s;
 }
 
 double field_potential(const Mesh& mesh, const WallImages& images, const Eigen::VectorXd& phi,

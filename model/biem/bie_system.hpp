@@ -5,6 +5,7 @@
 
 #include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
+#include "model/biem/mirror_symmetry.hpp"
 #include "model/geometry/mesh.hpp"
 
 namespace tl::model {
@@ -28,6 +29,19 @@ struct AssemblyOptions {
 // `images` are WallImages(mesh) of this same mesh: with a wall, every panel's image is included.
 BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::MatrixXd& sigma,
                    const AssemblyOptions& options = {});
+
+// The same equations split by the mesh's mirror symmetry (y = 0): the even part of φ solves
+// even.matrix x = even.rhs on map.even_panels, the odd part odd.matrix x = odd.rhs on
+// map.odd_panels (A_e = A_rr + A_rr', A_o = A_rr − A_rr' for the representatives r and their
+// mirrors r'). `sigma` is split by split_even_odd(map, ·): each column gives one even and one
+// odd right-hand side. Half the kernel evaluations of assemble(), two systems of half the size.
+struct MirroredBieSystem {
+  BieSystem even;
+  BieSystem odd;
+};
+MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
+                                    const MirrorMap& map, const MirrorSplit& sigma,
+                                    const AssemblyOptions& options = {});
 
 // The perturbation potential at a field point p in the fluid (4π φ(p) = Σ φ_j D_j(p) − Σ σ_j
 // S_j(p), images included), and its gradient: the perturbation velocity there.

@@ -1,12 +1,22 @@
 // The dense LU and GMRES strategies for the BIE system.
 #include "model/biem/solver.hpp"
 
-#include <Eigen/LU>
 #include <cmath>
 #include <sstream>
 #include <unsupported/Eigen/IterativeSolvers>
+#include <vector>
 
 #include "common/error.hpp"
+
+// LAPACK (OpenBLAS on Debian): LU with partial pivoting, its solve, and the 1-norm condition
+// estimate of the factorized matrix (Fortran calling convention).
+extern "C" {
+void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda,
+             const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_len);
+void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
+             double* rcond, double* work, int* iwork, int* info, std::size_t norm_len);
+}
 
 namespace tl::model {
 namespace {
@@ -34,9 +44,24 @@ double relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x,
 SolveResult DenseLuSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
   check_finite(a, "influence matrix");
   check_finite(b, "right-hand side");
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
+  const int n = static_cast<int>(a.rows()), nrhs = static_cast<int>(b.cols());
   SolveResult out;
-  out.rcond = lu.rcond();
+  if (n == 0) {  // an empty half (a mesh with no odd unknowns): nothing to solve
+    out.x.resize(0, b.cols());
+    out.rcond = 1.0;
+    return out;
+  }
+  Eigen::MatrixXd lu = a;
+  std::vector<int> pivots(static_cast<std::size_t>(n));
+  int info = 0;
+  dgetrf_(&n, &n, lu.data(), &n, pivots.data(), &info);
+  if (info == 0) {
+    const double anorm = a.cwiseAbs().colwise().sum().maxCoeff();
+    std::vector<double> work(4 * static_cast<std::size_t>(n));
+    std::vector<int> iwork(static_cast<std::size_t>(n));
+    dgecon_("1", &n, lu.data(), &n, &anorm, &out.rcond, work.data(), iwork.data(), &info, 1);
+  }
+  // info > 0 from dgetrf: an exactly zero pivot, rcond 0.
   if (!(out.rcond >= min_rcond_)) {
     std::ostringstream s;
     s << "BIEM: the influence matrix is singular or ill-conditioned (reciprocal condition "
@@ -44,7 +69,8 @@ SolveResult DenseLuSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd
       << "degenerate panels";
     throw NumericalError(s.str());
   }
-  out.x = lu.solve(b);
+  out.x = b;
+  dgetrs_("N", &n, &nrhs, lu.data(), &n, pivots.data(), out.x.data(), &n, &info, 1);
   check_finite(out.x, "solution");
   out.residual = relative_residual(a, out.x, b);
   return out;

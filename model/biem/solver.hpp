@@ -23,7 +23,8 @@ class LinearSolver {
   virtual SolveResult solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const = 0;
 };
 
-// Eigen::PartialPivLU: O(N³), robust; the default. Refuses rcond below `min_rcond`.
+// LAPACK's dgetrf/dgetrs (OpenBLAS, blocked and threaded), rcond from dgecon: O(N³), robust;
+// the default. Refuses rcond below `min_rcond`.
 class DenseLuSolver : public LinearSolver {
  public:
   explicit DenseLuSolver(double min_rcond = 1e-12) : min_rcond_(min_rcond) {}

@@ -12,6 +12,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "model/biem/added_mass.hpp"
+#include "model/biem/mirror_symmetry.hpp"
 #include "model/biem/pressure_forces.hpp"
 #include "model/biem/surface_velocity.hpp"
 
@@ -63,17 +64,6 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
       throw InputError("", 0, "panels",
                        "panel " + std::to_string(i) + " has a non-finite or zero-area geometry");
   }
-  const int columns = options.added_mass ? 7 : 1;
-  const double need = dense_solve_bytes(mesh.size(), columns);
-  const MemoryLimit limit =
-      options.memory_limit ? MemoryLimit{*options.memory_limit,
-                                         "the limit given is " + gigabytes(*options.memory_limit)}
-                           : available_memory();
-  if (limit.bytes > 0.0 && need > limit.bytes) {
-    throw InputError("", 0, "panels",
-                     std::to_string(mesh.size()) + " panels need about " + gigabytes(need) +
-                         " for the dense influence matrices; " + limit.what + ": use fewer panels");
-  }
   if (mesh.wall_height()) {
     if (!std::isfinite(*mesh.wall_height()))
       throw InputError("", 0, "height", "the wall height is not finite");
@@ -87,17 +77,67 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
   }
 }
 
+// Refuses, before anything is allocated, a mesh whose solve would need more memory than
+// the process may have.
+void check_memory(const Mesh& mesh, const PredictOptions& options, bool mirrored) {
+  const int columns = options.added_mass ? 7 : 1;
+  const double need = dense_solve_bytes(mesh.size(), columns, mirrored);
+  const MemoryLimit limit =
+      options.memory_limit ? MemoryLimit{*options.memory_limit,
+                                         "the limit given is " + gigabytes(*options.memory_limit)}
+                           : available_memory();
+  if (limit.bytes > 0.0 && need > limit.bytes) {
+    throw InputError("", 0, "panels",
+                     std::to_string(mesh.size()) + " panels need about " + gigabytes(need) +
+                         " for the dense influence matrices; " + limit.what + ": use fewer panels");
+  }
+}
+
+// The potentials for every column of sigma: the two mirror halves when `map` is given, else
+// the full system.
+SolveResult solve_potentials(const Mesh& mesh, const WallImages& images,
+                             const std::optional<MirrorMap>& map, const Eigen::MatrixXd& sigma,
+                             const PredictOptions& options, Timing& timing) {
+  const auto solver = options.solver ? options.solver : default_solver();
+  auto t0 = Clock::now();
+  if (!map) {
+    const BieSystem system = assemble(mesh, images, sigma, options.assembly);
+    timing.assemble = seconds_since(t0);
+    t0 = Clock::now();
+    SolveResult solved = solver->solve(system.matrix, system.rhs);
+    timing.solve = seconds_since(t0);
+    return solved;
+  }
+  const MirrorSplit split = split_even_odd(*map, sigma);
+  const MirroredBieSystem system = assemble_mirrored(mesh, images, *map, split, options.assembly);
+  timing.assemble = seconds_since(t0);
+  t0 = Clock::now();
+  const SolveResult even = solver->solve(system.even.matrix, system.even.rhs);
+  const SolveResult odd = solver->solve(system.odd.matrix, system.odd.rhs);
+  SolveResult out;
+  out.x = join_even_odd(*map, even.x, odd.x);
+  // The full matrix is block-diagonal in the even/odd basis: its residual and its condition
+  // are those of the worse half.
+  out.residual = std::max(even.residual, odd.residual);
+  out.rcond = std::min(even.rcond, odd.rcond);
+  out.iterations = std::max(even.iterations, odd.iterations);
+  timing.solve = seconds_since(t0);
+  return out;
+}
+
 void require_finite(bool ok, const char* what) {
   if (!ok) throw NumericalError(std::string("BIEM: the ") + what + " is not finite");
 }
 
 }  // namespace
 
-double dense_solve_bytes(long panels, int right_hand_sides) {
+double dense_solve_bytes(long panels, int right_hand_sides, bool mirrored) {
   const double n = static_cast<double>(panels);
   // Per panel: the mesh and flat panels (~600 B), the source row of each assembling thread, and
-  // σ, the right-hand sides, the solution and the residual (4 × 8 B per right-hand side).
-  return 2.0 * 8.0 * n * n + n * (600.0 + 32.0 * right_hand_sides);
+  // σ, the right-hand sides, the solution and the residual (4 × 8 B per right-hand side; the
+  // mirrored halves hold an even and an odd copy of each, on half the panels).
+  const double matrices = mirrored ? 2.0 * 2.0 * 8.0 * (n / 2.0) * (n / 2.0) : 2.0 * 8.0 * n * n;
+  return matrices + n * (600.0 + 32.0 * right_hand_sides);
 }
 
 MemoryLimit available_memory() {
@@ -133,23 +173,22 @@ Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& opt
   Prediction out;
   out.panels = n;
 
-  auto t0 = Clock::now();
+  const std::optional<MirrorMap> map =
+      options.mirror_symmetry ? detect_mirror_symmetry(mesh) : std::nullopt;
+  check_memory(mesh, options, map.has_value());
+  out.mirrored = map.has_value();
+
   const int columns = options.added_mass ? 7 : 1;
   Eigen::MatrixXd sigma(n, columns);
   for (int i = 0; i < n; ++i) sigma(i, 0) = -flow.velocity.dot(mesh.panel(i).normal);
   const Eigen::MatrixXd modes = options.added_mass ? generalized_normals(mesh) : Eigen::MatrixXd();
   if (options.added_mass) sigma.rightCols(6) = modes;
-  const BieSystem system = assemble(mesh, WallImages(mesh), sigma, options.assembly);
-  out.timing.assemble = seconds_since(t0);
-
-  t0 = Clock::now();
-  const auto solver = options.solver ? options.solver : default_solver();
-  const SolveResult solved = solver->solve(system.matrix, system.rhs);
+  const SolveResult solved =
+      solve_potentials(mesh, WallImages(mesh), map, sigma, options, out.timing);
   out.residual = solved.residual;
   out.rcond = solved.rcond;
-  out.timing.solve = seconds_since(t0);
 
-  t0 = Clock::now();
+  const auto t0 = Clock::now();
   out.phi = solved.x.col(0);
   out.sigma = sigma.col(0);
   out.velocity = surface_velocity(mesh, out.phi, flow.velocity);

@@ -26,6 +26,10 @@ struct PredictOptions {
   bool added_mass = true;  // also solve the six unit-motion problems (same factorization)
   AssemblyOptions assembly;
   std::shared_ptr<const LinearSolver> solver;  // null = default_solver()
+  // Solve the even and odd halves separately when the mesh is checked to be its own mirror
+  // image in y = 0 (exact: the same answer as the full system to rounding); false forces the
+  // full dense system (the reference the fast paths are tested and benchmarked against).
+  bool mirror_symmetry = true;
   // The memory the solve may use, bytes; none = what the machine has (available_memory()).
   // predict() refuses a mesh whose dense solve would need more (tests inject a small one).
   std::optional<double> memory_limit;
@@ -50,13 +54,15 @@ struct Prediction {
   Matrix6 added_mass = Matrix6::Zero();  // SI, about mesh.pivot() (zero when not asked)
   double residual = 0.0;                 // relative residual of the solve
   double rcond = 0.0;                    // reciprocal condition estimate (0 when unknown)
+  bool mirrored = false;                 // solved as two mirror-symmetric halves
   Timing timing;
 };
 
 // The memory the dense solve of `panels` panels needs, bytes: the influence matrix and its LU
 // copy (8 N² bytes each; the wall's images add to the same entries, not to the size), plus
-// the right-hand sides, solutions and panels, O(N).
-double dense_solve_bytes(long panels, int right_hand_sides);
+// the right-hand sides, solutions and panels, O(N). `mirrored`: the two half systems of a
+// mirror-symmetric mesh, each (N/2)², with their LU copies: half the full system's.
+double dense_solve_bytes(long panels, int right_hand_sides, bool mirrored = false);
 
 // The memory this process can have: the physical memory (sysconf) or, when lower, the
 // address-space limit (ulimit -v); `what` says which, for messages. 0 bytes when unknown.
