@@ -23,6 +23,7 @@ add_library(tl_model STATIC
   biem/images.cpp
   biem/influence.cpp
   biem/mirror_symmetry.cpp
+  biem/openmp_policy.cpp
   biem/pressure_forces.cpp
   biem/solver.cpp
   biem/surface_velocity.cpp

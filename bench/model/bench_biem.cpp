@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "model/geometry/panelizer.hpp"
+#include "model/biem/openmp_policy.hpp"
 #include "model/prediction/prediction.hpp"
 #include "model/geometry/profile.hpp"
 #include "model/io/vehicle_file.hpp"
@@ -51,6 +52,8 @@ void run(const std::string& name, const Vehicle& v) {
 }
 
 }  // namespace
+
+TL_PASSIVE_OPENMP_WAIT;  // as tunnellab does
 
 int main(int argc, char** argv) {
   // --quick: only the two smallest sizes (a smoke run); default: the full table.

@@ -4,32 +4,62 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
+
+#include "model/biem/openmp_policy.hpp"
 
 namespace tl::model {
 namespace {
 
 using Eigen::Vector3d;
 
-Influence influence_at(const Vector3d& p, const FlatPanel& panel, double far_ratio) {
-  if (far_ratio > 0.0 && (p - panel.centroid).norm() > far_ratio * panel.radius)
-    return influence_far(p, panel);
-  return influence(p, panel);
-}
+// The kernels of one source of panels (the body's, or their wall images) with the far-field
+// moments made once per assembly.
+struct PanelSet {
+  const std::vector<FlatPanel>* panels = nullptr;
+  std::vector<PanelMultipole> far;  // empty when the far field is off
+  std::vector<double> far_distance2;
+
+  PanelSet(const std::vector<FlatPanel>& flat, double far_ratio) : panels(&flat) {
+    if (far_ratio <= 0.0) return;
+    far.reserve(flat.size());
+    far_distance2.reserve(flat.size());
+    for (const FlatPanel& f : flat) {
+      far.push_back(panel_multipole(f));
+      far_distance2.push_back(far_ratio * far_ratio * f.radius * f.radius);
+    }
+  }
+
+  Influence at(const Vector3d& p, std::size_t j) const {
+    const FlatPanel& f = (*panels)[j];
+    if (!far.empty() && (p - f.centroid).squaredNorm() > far_distance2[j])
+      return influence_far(p, far[j]);
+    return influence(p, f);
+  }
+};
+
+struct Kernels {
+  PanelSet body;
+  std::optional<PanelSet> image;
+  Kernels(const Mesh& mesh, const WallImages& images, double far_ratio)
+      : body(mesh.flat_panels(), far_ratio) {
+    if (!images.empty()) image.emplace(images.panels(), far_ratio);
+  }
+};
 
 // One row of the full equations at field point p = centroid of panel i: matrix_row(j) = 2π δ_ij
 // − D_ij and source_row(j) = S_ij, each with panel j's wall image when there is one.
-void full_row(const Mesh& mesh, const WallImages& images, int i, double far,
-              Eigen::RowVectorXd& matrix_row, Eigen::RowVectorXd& source_row) {
+void full_row(const Mesh& mesh, const Kernels& kernels, int i, Eigen::RowVectorXd& matrix_row,
+              Eigen::RowVectorXd& source_row) {
   const int n = mesh.size();
-  const std::vector<FlatPanel>& panels = mesh.flat_panels();
   const Vector3d& p = mesh.panel(i).centroid;
   for (int j = 0; j < n; ++j) {
-    Influence c = influence_at(p, panels[j], far);
+    Influence c = kernels.body.at(p, static_cast<std::size_t>(j));
     // The collocation point lies on its own panel: principal value of the dipole is 0.
     if (i == j) c.dipole = 0.0;
-    if (!images.empty()) {
-      const Influence w = influence_at(p, images.panels()[j], far);
+    if (kernels.image) {
+      const Influence w = kernels.image->at(p, static_cast<std::size_t>(j));
       c.source += w.source;
       c.dipole += w.dipole;
     }
@@ -43,16 +73,18 @@ void full_row(const Mesh& mesh, const WallImages& images, int i, double far,
 BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::MatrixXd& sigma,
                    const AssemblyOptions& options) {
   const int n = mesh.size();
+  const Kernels kernels(mesh, images, options.far_field_ratio);
   BieSystem system;
   system.matrix.resize(n, n);
   system.rhs.setZero(n, sigma.cols());
   // Rows are independent: each thread owns whole rows (field points).
-#pragma omp parallel
+  const double pairs = static_cast<double>(n) * n * (images.empty() ? 1.0 : 2.0);
+#pragma omp parallel num_threads(threads_for(pairs))
   {
     Eigen::RowVectorXd matrix_row(n), source_row(n);
 #pragma omp for schedule(dynamic, 16)
     for (int i = 0; i < n; ++i) {
-      full_row(mesh, images, i, options.far_field_ratio, matrix_row, source_row);
+      full_row(mesh, kernels, i, matrix_row, source_row);
       system.matrix.row(i) = matrix_row;
       system.rhs.row(i) = -source_row * sigma;
     }
@@ -66,6 +98,7 @@ MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
   const int n = mesh.size();
   const auto ne = static_cast<int>(map.even_panels.size());
   const auto no = static_cast<int>(map.odd_panels.size());
+  const Kernels kernels(mesh, images, options.far_field_ratio);
   MirroredBieSystem s;
   s.even.matrix.setZero(ne, ne);
   s.even.rhs.resize(ne, sigma.even.cols());
@@ -73,14 +106,15 @@ MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
   s.odd.rhs.resize(no, sigma.odd.cols());
   // Only the representatives' rows are computed: the mirrored rows are the same numbers
   // permuted. Each full row is folded onto the even and the odd unknowns.
-#pragma omp parallel
+  const double pairs = static_cast<double>(ne) * n * (images.empty() ? 1.0 : 2.0);
+#pragma omp parallel num_threads(threads_for(pairs))
   {
     Eigen::RowVectorXd matrix_row(n), source_row(n);
     Eigen::RowVectorXd even_source(ne), odd_source(no);
 #pragma omp for schedule(dynamic, 8)
     for (int r = 0; r < ne; ++r) {
       const int i = map.even_panels[static_cast<std::size_t>(r)];
-      full_row(mesh, images, i, options.far_field_ratio, matrix_row, source_row);
+      full_row(mesh, kernels, i, matrix_row, source_row);
       even_source.setZero();
       for (int j = 0; j < n; ++j) {
         s.even.matrix(r, map.even_of[j]) += matrix_row(j);

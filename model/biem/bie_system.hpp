@@ -20,9 +20,10 @@ struct BieSystem {
 };
 
 struct AssemblyOptions {
-  // Use the point source/dipole approximation beyond this many panel radii (0 = exact
-  // everywhere). tests/model/test_influence.cpp measures the error of the default it may take.
-  double far_field_ratio = 0.0;
+  // Use the second-order far-field expansion (influence_far) of a panel beyond this many of its
+  // radii (0 = exact everywhere). tests/model/biem/test_far_field.cpp bounds the default's
+  // effect on Cs, Cm and the added mass below 1e-4 relative.
+  double far_field_ratio = 5.0;
 };
 
 // Assembles the matrix and one right-hand side per column of `sigma` (N x m normal velocities).

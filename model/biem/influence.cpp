@@ -78,10 +78,40 @@ InfluenceGradient influence_gradient(const Vector3d& p, const FlatPanel& f) {
   return g;
 }
 
-Influence influence_far(const Vector3d& p, const FlatPanel& f) {
-  const Vector3d r = p - f.centroid;
-  const double d = r.norm();
-  return {f.area / d, f.area * r.dot(f.normal) / (d * d * d)};
+PanelMultipole panel_multipole(const FlatPanel& f) {
+  PanelMultipole m;
+  m.centroid = f.centroid;
+  m.normal = f.normal;
+  m.area = f.area;
+  m.radius = f.radius;
+  // A triangle's second moment about a point o, with a, b, c its corners relative to o:
+  // (A/12)(a aᵀ + b bᵀ + c cᵀ + (a + b + c)(a + b + c)ᵀ); the fan from vertex 0 covers the panel.
+  for (int t = 1; t + 1 < f.count; ++t) {
+    const Vector3d a = f.vertex[0] - f.centroid, b = f.vertex[t] - f.centroid,
+                   c = f.vertex[t + 1] - f.centroid;
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    const Vector3d sum = a + b + c;
+    m.second_moment += area / 12.0 *
+                       (a * a.transpose() + b * b.transpose() + c * c.transpose() +
+                        sum * sum.transpose());
+  }
+  return m;
+}
+
+Influence influence_far(const Vector3d& p, const PanelMultipole& m) {
+  const Vector3d r = p - m.centroid;
+  const double d2 = r.squaredNorm();
+  const double inv_d = 1.0 / std::sqrt(d2);
+  const double inv_d2 = inv_d * inv_d;
+  const double inv_d3 = inv_d * inv_d2;
+  const double inv_d5 = inv_d3 * inv_d2;
+  const double z = r.dot(m.normal);
+  const double rjr = r.dot(m.second_moment * r);
+  const double trace = m.second_moment.trace();
+  Influence out;
+  out.source = m.area * inv_d + 0.5 * (3.0 * rjr - d2 * trace) * inv_d5;
+  out.dipole = m.area * z * inv_d3 + 7.5 * rjr * z * inv_d5 * inv_d2 - 1.5 * trace * z * inv_d5;
+  return out;
 }
 
 }  // namespace tl::model

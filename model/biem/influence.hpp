@@ -27,8 +27,24 @@ struct InfluenceGradient {
 };
 InfluenceGradient influence_gradient(const Eigen::Vector3d& p, const FlatPanel& panel);
 
-// The far-field (point source and point dipole at the centroid) approximation of influence(),
-// whose relative error falls like (radius / distance)²; used only beyond far_field_ratio.
-Influence influence_far(const Eigen::Vector3d& p, const FlatPanel& panel);
+// A panel's multipole moments about its area centroid, for the far field: the area (monopole)
+// and the second moment J = ∬ s sᵀ dS (s = q − centroid; the first moment is zero about the
+// centroid). J lies in the panel's plane (J n = 0).
+struct PanelMultipole {
+  Eigen::Vector3d centroid;
+  Eigen::Vector3d normal;
+  double area = 0.0;
+  double radius = 0.0;
+  Eigen::Matrix3d second_moment = Eigen::Matrix3d::Zero();
+};
+PanelMultipole panel_multipole(const FlatPanel& panel);
+
+// The far-field expansion of influence() to second order (monopole + quadrupole; the dipole
+// term vanishes about the centroid): with r = p − centroid, d = |r|, z = n·r,
+//   source ≈ A/d + (3 rᵀJr − d² tr J) / (2 d⁵),
+//   dipole = −n·∇_p source ≈ A z/d³ + (15/2) rᵀJr z/d⁷ − (3/2) tr J z/d⁵  (n·J = 0).
+// The first neglected term is the octupole: the relative error falls like (radius/distance)³
+// (test_influence.cpp). Used only beyond AssemblyOptions::far_field_ratio.
+Influence influence_far(const Eigen::Vector3d& p, const PanelMultipole& panel);
 
 }  // namespace tl::model

@@ -7,6 +7,11 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "model/biem/openmp_policy.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 // LAPACK (OpenBLAS on Debian): LU with partial pivoting, its solve, and the 1-norm condition
 // estimate of the factorized matrix (Fortran calling convention).
@@ -20,6 +25,31 @@ void dgecon_(const char* norm, const int* n, const double* a, const int* lda, co
 
 namespace tl::model {
 namespace {
+
+// OpenBLAS (its OpenMP build) takes as many threads as the calling thread's nthreads ICV; below
+// ~1000 unknowns its many barriers cost more than a second core gives (a 450-unknown LU is
+// ~10 ms on one core), so one thread there. Restores the setting when done.
+class LuThreads {
+ public:
+  explicit LuThreads(int n) {
+#ifdef _OPENMP
+    saved_ = omp_get_max_threads();
+    omp_set_num_threads(n >= 1000 ? saved_ : 1);
+#else
+    (void)n;
+#endif
+  }
+  ~LuThreads() {
+#ifdef _OPENMP
+    omp_set_num_threads(saved_);
+#endif
+  }
+  LuThreads(const LuThreads&) = delete;
+  LuThreads& operator=(const LuThreads&) = delete;
+
+ private:
+  int saved_ = 1;
+};
 
 void check_finite(const Eigen::MatrixXd& m, const char* what) {
   if (!m.allFinite())
@@ -51,6 +81,7 @@ SolveResult DenseLuSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd
     out.rcond = 1.0;
     return out;
   }
+  const LuThreads threads(n);
   Eigen::MatrixXd lu = a;
   std::vector<int> pivots(static_cast<std::size_t>(n));
   int info = 0;

@@ -107,10 +107,11 @@ TEST(CmdPredict, BadInputExitsTwoWithTheFieldAndWritesNothing) {
     EXPECT_FALSE(fs::exists(vtk)) << c.args;
   }
   EXPECT_EQ(tunnellab("predict /nonexistent/vehicle.toml").status, 2);
-  // 250000 panels would need 1 TB: refused before any allocation, with the sizes named.
+  // 250000 panels would need 0.5 TB (the two mirror halves, 16 N²/2 bytes): refused before any
+  // allocation, with the sizes named.
   const CliRun big = tunnellab("predict " TL_SOURCE_DIR "/examples/sphere.toml --panels 500x500");
   EXPECT_EQ(big.status, 2) << big.out;
-  EXPECT_NE(big.out.find("250000 panels need about 1000 GB"), std::string::npos) << big.out;
+  EXPECT_NE(big.out.find("250000 panels need about 500 GB"), std::string::npos) << big.out;
   EXPECT_NE(big.out.find("use fewer panels"), std::string::npos) << big.out;
   fs::remove_all(vtk.parent_path());
 }
@@ -157,6 +158,22 @@ TEST(CmdSweep, BadListsExitTwoAndWriteNoCsv) {
     EXPECT_FALSE(fs::exists(csv)) << gaps;
   }
   fs::remove_all(csv.parent_path());
+}
+
+}  // namespace
+
+namespace {
+
+// The BIEM's OpenMP threads wait passively (TL_PASSIVE_OPENMP_WAIT, model/biem/openmp_policy.hpp)
+// unless the user chose otherwise; libgomp itself reports what it read (OMP_DISPLAY_ENV).
+TEST(CmdPredict, OpenMpWaitsPassivelyUnlessTheUserSetsThePolicy) {
+  const std::string run = std::string(TL_BINARY_DIR "/app/tunnellab --version");
+  const auto by_default = tl::test::run_shell("env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=true " + run);
+  ASSERT_EQ(by_default.status, 0) << by_default.err;
+  EXPECT_NE(by_default.err.find("OMP_WAIT_POLICY = 'PASSIVE'"), std::string::npos)
+      << by_default.err;
+  const auto chosen = tl::test::run_shell("env OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=true " + run);
+  EXPECT_NE(chosen.err.find("OMP_WAIT_POLICY = 'ACTIVE'"), std::string::npos) << chosen.err;
 }
 
 }  // namespace

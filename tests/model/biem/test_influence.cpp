@@ -148,21 +148,30 @@ TEST(Influence, GradientsMatchCentralDifferencesOfThePotentials) {
   }
 }
 
-TEST(Influence, FarFieldErrorFallsLikeTheSquareOfSizeOverDistance) {
+TEST(Influence, FarFieldExpansionErrorFallsLikeTheCubeOfSizeOverDistance) {
   const FlatPanel f = skew_quad();
-  const Vector3d dir = Vector3d(0.3, 0.5, 0.8).normalized();
-  double previous = 0;
-  for (double ratio : {4.0, 8.0, 16.0}) {
-    const Vector3d p = f.centroid + ratio * f.radius * dir;
-    const Influence exact = influence(p, f), far = influence_far(p, f);
-    const double err = std::abs(far.source - exact.source) / exact.source;
-    // The monopole about the area centroid has no dipole error term: the first neglected term
-    // is the quadrupole, ~ (radius/distance)² / 2 relative at most.
-    EXPECT_LT(err, 0.5 / (ratio * ratio));
-    if (previous > 0) {
-      EXPECT_LT(err, previous / 3.0);  // at least ~quadratic decay per doubling
+  const PanelMultipole m = panel_multipole(f);
+  // Two directions: oblique (both kernels large) and nearly in the panel's plane, where the
+  // dipole is small.
+  for (const Vector3d& dir : {Vector3d(0.3, 0.5, 0.8), Vector3d(0.9, 0.4, 0.1)}) {
+    double first_source = 0, first_dipole = 0, err_source = 0, err_dipole = 0;
+    for (double ratio : {8.0, 16.0, 32.0, 64.0}) {
+      const Vector3d p = f.centroid + ratio * f.radius * dir.normalized();
+      const Influence exact = influence(p, f), far = influence_far(p, m);
+      // Errors relative to the monopole's size A/d and A/d² (what the sums over the mesh
+      // weigh them by), not to a dipole that may vanish in the panel's plane.
+      const double d = ratio * f.radius;
+      err_source = std::abs(far.source - exact.source) / (f.area / d);
+      err_dipole = std::abs(far.dipole - exact.dipole) / (f.area / (d * d));
+      // The first neglected term is the octupole, ~ (radius/distance)³ relative.
+      EXPECT_LT(err_source, 1.0 / (ratio * ratio * ratio));
+      EXPECT_LT(err_dipole, 1.0 / (ratio * ratio * ratio));
+      if (ratio == 8.0) first_source = err_source, first_dipole = err_dipole;
     }
-    previous = err;
+    // From 8 to 64 radii: cubic decay is 512, the monopole's quadratic 64; measured 300–410
+    // (the octupole's and the next terms' signs mix at single doublings, so the whole range).
+    EXPECT_LT(err_source, first_source / 200.0);
+    EXPECT_LT(err_dipole, first_dipole / 200.0);
   }
 }
 
