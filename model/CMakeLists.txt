@@ -19,6 +19,7 @@ add_library(tl_model STATIC
   io/vehicle_file.cpp
   biem/added_mass.cpp
   biem/bie_system.cpp
+  biem/body_block.cpp
   biem/coefficients.cpp
   biem/images.cpp
   biem/influence.cpp

@@ -1,28 +1,37 @@
-// bench_biem: time of BIEM assembly, solve and post-processing against panel count (a table).
+// bench_biem: BIEM stage times, peak memory and the speed-up over the exact dense path (a table).
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
 #include <thread>
 
-#include "model/geometry/panelizer.hpp"
 #include "model/biem/openmp_policy.hpp"
-#include "model/prediction/prediction.hpp"
+#include "model/geometry/panelizer.hpp"
 #include "model/geometry/profile.hpp"
 #include "model/io/vehicle_file.hpp"
+#include "model/prediction/prediction.hpp"
+#include "model/prediction/sweep.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
 
 namespace {
 
 using namespace tl::model;
+using Clock = std::chrono::steady_clock;
 
-struct Case {
-  std::string name;
-  Vehicle vehicle;
-};
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double peak_rss_gb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) * 1024.0 / 1e9;  // ru_maxrss is in kB on Linux
+}
 
 Vehicle sphere(int n, bool wall) {
   Vehicle v;
@@ -35,20 +44,70 @@ Vehicle sphere(int n, bool wall) {
   return v;
 }
 
-void run(const std::string& name, const Vehicle& v) {
-  const auto t0 = std::chrono::steady_clock::now();
+Vehicle csdl(int nt, int nx, double gap_over_d) {
+  Vehicle v = load_vehicle(std::string(TL_SOURCE_DIR) + "/examples/csdl666.inp");
+  v.nt = nt;
+  v.nx = nx;
+  v.placement.wall_height.reset();
+  v.placement.gap_over_d = gap_over_d;
+  return v;
+}
+
+// The exact dense path the fast ones are measured against: the full system, exact kernels.
+PredictOptions exact_options(PredictOptions o) {
+  o.mirror_symmetry = false;
+  o.assembly.far_field_ratio = 0.0;
+  return o;
+}
+
+// One predict() (7 right-hand sides) by the default path and, when asked, by the exact one.
+void run(const std::string& name, const Vehicle& v, bool with_exact) {
+  const auto t0 = Clock::now();
   const Profile profile(v);
   const Mesh mesh = panelize(v, profile);
-  const double mesh_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double mesh_s = seconds_since(t0);
   PredictOptions o;
   o.reference = reference_for(profile);
   const Prediction p = predict(mesh, flow_for(v), o);
   const double total = mesh_s + p.timing.assemble + p.timing.solve + p.timing.post;
-  std::printf("%-22s %7d %9.3f %10.3f %9.3f %9.3f %9.3f %10.1e %9.5f\n", name.c_str(), p.panels,
-              mesh_s, p.timing.assemble, p.timing.solve, p.timing.post, total, p.residual,
-              p.coefficients.cs);
+  const double rss = peak_rss_gb();
+  std::string exact = "       -        -        -        -";
+  if (with_exact) {
+    const Prediction e = predict(mesh, flow_for(v), exact_options(o));
+    const double e_total = mesh_s + e.timing.assemble + e.timing.solve + e.timing.post;
+    // Differences from the exact path: Cs relative to |Cs| + |Cm| (Cs is zero unbounded, so
+    // this is then an absolute difference), the added mass relative to its norm.
+    const double scale = std::abs(e.coefficients.cs) + std::abs(e.coefficients.cm);
+    const double d_cs = std::abs(p.coefficients.cs - e.coefficients.cs) / (scale > 1e-9 ? scale : 1.0);
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "%8.3f %8.1f %8.1e %8.1e", e_total, e_total / total, d_cs,
+                  (p.added_mass - e.added_mass).norm() / e.added_mass.norm());
+    exact = buf;
+  }
+  std::printf("%-22s %6d %7.3f %8.3f %8.3f %7.3f %8.3f %7.2f %8.1e %9.5f %s\n", name.c_str(),
+              p.panels, mesh_s, p.timing.assemble, p.timing.solve, p.timing.post, total, rss,
+              p.residual, p.coefficients.cs, exact.c_str());
   std::fflush(stdout);
+}
+
+// The 84-case CSDL sweep of issue 14 (12 gaps x 7 pitches at 24 x 48), through sweep().
+void run_sweep() {
+  const Vehicle v = csdl(24, 48, 0.2);
+  const Profile profile(v);
+  PredictOptions o;
+  o.reference = reference_for(profile);
+  o.added_mass = false;  // as `tunnellab sweep`
+  std::vector<double> gaps, pitches;
+  for (int i = 1; i <= 12; ++i) gaps.push_back(0.05 * i);
+  for (int i = -3; i <= 3; ++i) pitches.push_back(2.0 * i);
+  const auto t0 = Clock::now();
+  const auto rows = sweep(sweep_grid(pitches, gaps), sweep_meshes(v, profile), flow_for(v), o);
+  const double total = seconds_since(t0);
+  int reused = 0;
+  for (const auto& r : rows) reused += r.body_block_reused ? 1 : 0;
+  std::printf("CSDL sweep 24x48: %zu cases in %.3f s (%.4f s per case), body block reused in %d, "
+              "peak RSS %.2f GB\n",
+              rows.size(), total, total / static_cast<double>(rows.size()), reused, peak_rss_gb());
 }
 
 }  // namespace
@@ -56,28 +115,34 @@ void run(const std::string& name, const Vehicle& v) {
 TL_PASSIVE_OPENMP_WAIT;  // as tunnellab does
 
 int main(int argc, char** argv) {
-  // --quick: only the two smallest sizes (a smoke run); default: the full table.
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  // --quick: the sizes up to ~2000 panels; --exact-up-to N: compare with the exact dense path
+  // up to N panels (default 2100: beyond it the exact path takes minutes).
+  bool quick = false;
+  int exact_up_to = 2100;
+  for (int a = 1; a < argc; ++a) {
+    if (std::strcmp(argv[a], "--quick") == 0) quick = true;
+    else if (std::strcmp(argv[a], "--exact-up-to") == 0 && a + 1 < argc)
+      exact_up_to = std::atoi(argv[++a]);
+  }
   try {
     std::printf(
-        "bench_biem: BIEM time against panel count (predict(): 7 right-hand sides: the "
-        "stream and six unit motions)\n");
-    std::printf("threads: %d OpenMP (assembly, surface gradient); %u hardware\n",
-                omp_get_max_threads(), std::thread::hardware_concurrency());
-    std::printf("%-22s %7s %9s %10s %9s %9s %9s %10s %9s\n", "case", "panels", "mesh s",
-                "assemble s", "solve s", "post s", "total s", "residual", "Cs");
-    const int sizes[] = {20, 40, 60, 80};
+        "bench_biem: predict() with 7 right-hand sides (the stream and six unit motions); "
+        "'exact' is the full dense system with exact kernels in the same run\n");
+    std::printf("threads: %d OpenMP, %u hardware; OMP_WAIT_POLICY=%s\n", omp_get_max_threads(),
+                std::thread::hardware_concurrency(),
+                std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(PASSIVE)");
+    std::printf("%-22s %6s %7s %8s %8s %7s %8s %7s %8s %9s %8s %8s %8s %8s\n", "case", "panels",
+                "mesh s", "assem s", "solve s", "post s", "total s", "peak GB", "residual", "Cs",
+                "exact s", "speed-up", "dCs", "dm/m");
+    run("CSDL 666, gap/D 0.2", csdl(15, 60, 0.2), true);
+    const int sizes[] = {30, 45, 70, 100};
     const int count = quick ? 2 : 4;
     for (int i = 0; i < count; ++i) {
-      run("sphere, unbounded", sphere(sizes[i], false));
-      run("sphere, gap/D 0.1", sphere(sizes[i], true));
+      const bool exact = sizes[i] * sizes[i] <= exact_up_to;
+      run("sphere, unbounded", sphere(sizes[i], false), exact);
+      run("sphere, gap/D 0.1", sphere(sizes[i], true), exact);
     }
-    Vehicle csdl = load_vehicle(std::string(TL_SOURCE_DIR) + "/examples/csdl666.inp");
-    csdl.nt = 15;
-    csdl.nx = 60;
-    csdl.placement.wall_height.reset();
-    csdl.placement.gap_over_d = 0.2;
-    run("CSDL 666, gap/D 0.2", csdl);
+    run_sweep();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_biem: %s\n", e.what());
     return 1;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "model/biem/openmp_policy.hpp"
@@ -50,20 +51,26 @@ struct Kernels {
 
 // One row of the full equations at field point p = centroid of panel i: matrix_row(j) = 2π δ_ij
 // − D_ij and source_row(j) = S_ij, each with panel j's wall image when there is one.
-void full_row(const Mesh& mesh, const Kernels& kernels, int i, Eigen::RowVectorXd& matrix_row,
-              Eigen::RowVectorXd& source_row) {
+// `part` keeps only the body's panels (with the 2π of the diagonal) or only their images.
+void full_row(const Mesh& mesh, const Kernels& kernels, int i, BlockPart part,
+              Eigen::RowVectorXd& matrix_row, Eigen::RowVectorXd& source_row) {
   const int n = mesh.size();
   const Vector3d& p = mesh.panel(i).centroid;
+  const bool body = part != BlockPart::images;
+  const bool image = part != BlockPart::body && kernels.image;
   for (int j = 0; j < n; ++j) {
-    Influence c = kernels.body.at(p, static_cast<std::size_t>(j));
-    // The collocation point lies on its own panel: principal value of the dipole is 0.
-    if (i == j) c.dipole = 0.0;
-    if (kernels.image) {
+    Influence c;
+    if (body) {
+      c = kernels.body.at(p, static_cast<std::size_t>(j));
+      // The collocation point lies on its own panel: principal value of the dipole is 0.
+      if (i == j) c.dipole = 0.0;
+    }
+    if (image) {
       const Influence w = kernels.image->at(p, static_cast<std::size_t>(j));
       c.source += w.source;
       c.dipole += w.dipole;
     }
-    matrix_row(j) = (i == j ? 2.0 * std::numbers::pi : 0.0) - c.dipole;
+    matrix_row(j) = (body && i == j ? 2.0 * std::numbers::pi : 0.0) - c.dipole;
     source_row(j) = c.source;
   }
 }
@@ -84,7 +91,7 @@ BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::Matr
     Eigen::RowVectorXd matrix_row(n), source_row(n);
 #pragma omp for schedule(dynamic, 16)
     for (int i = 0; i < n; ++i) {
-      full_row(mesh, kernels, i, matrix_row, source_row);
+      full_row(mesh, kernels, i, BlockPart::all, matrix_row, source_row);
       system.matrix.row(i) = matrix_row;
       system.rhs.row(i) = -source_row * sigma;
     }
@@ -92,47 +99,70 @@ BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::Matr
   return system;
 }
 
-MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
-                                    const MirrorMap& map, const MirrorSplit& sigma,
-                                    const AssemblyOptions& options) {
+MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const MirrorMap& map,
+                               BlockPart part, const AssemblyOptions& options) {
   const int n = mesh.size();
   const auto ne = static_cast<int>(map.even_panels.size());
   const auto no = static_cast<int>(map.odd_panels.size());
   const Kernels kernels(mesh, images, options.far_field_ratio);
-  MirroredBieSystem s;
-  s.even.matrix.setZero(ne, ne);
-  s.even.rhs.resize(ne, sigma.even.cols());
-  s.odd.matrix.setZero(no, no);
-  s.odd.rhs.resize(no, sigma.odd.cols());
+  MirroredBlocks b;
+  b.even_matrix.setZero(ne, ne);  // zero: the rows of self-mirrored panels have no odd row
+  b.even_source.setZero(ne, ne);
+  b.odd_matrix.setZero(no, no);
+  b.odd_source.setZero(no, no);
+  if (part == BlockPart::images && images.empty()) return b;
   // Only the representatives' rows are computed: the mirrored rows are the same numbers
   // permuted. Each full row is folded onto the even and the odd unknowns.
-  const double pairs = static_cast<double>(ne) * n * (images.empty() ? 1.0 : 2.0);
-#pragma omp parallel num_threads(threads_for(pairs))
+  const double sets = part == BlockPart::all && !images.empty() ? 2.0 : 1.0;
+#pragma omp parallel num_threads(threads_for(sets * ne * n))
   {
     Eigen::RowVectorXd matrix_row(n), source_row(n);
-    Eigen::RowVectorXd even_source(ne), odd_source(no);
+    Eigen::RowVectorXd even_matrix(ne), even_source(ne), odd_matrix(no), odd_source(no);
 #pragma omp for schedule(dynamic, 8)
     for (int r = 0; r < ne; ++r) {
       const int i = map.even_panels[static_cast<std::size_t>(r)];
-      full_row(mesh, kernels, i, matrix_row, source_row);
+      full_row(mesh, kernels, i, part, matrix_row, source_row);
+      // Folded in a contiguous row of this thread's, then written once.
+      even_matrix.setZero();
       even_source.setZero();
       for (int j = 0; j < n; ++j) {
-        s.even.matrix(r, map.even_of[j]) += matrix_row(j);
+        even_matrix(map.even_of[j]) += matrix_row(j);
         even_source(map.even_of[j]) += source_row(j);
       }
-      s.even.rhs.row(r) = -even_source * sigma.even;
+      b.even_matrix.row(r) = even_matrix;
+      b.even_source.row(r) = even_source;
       const int o = map.odd_of[i];
       if (o < 0) continue;  // a panel that is its own mirror carries no odd unknown
+      odd_matrix.setZero();
       odd_source.setZero();
       for (int j = 0; j < n; ++j) {
         if (map.odd_of[j] < 0) continue;
-        s.odd.matrix(o, map.odd_of[j]) += map.odd_sign[j] * matrix_row(j);
+        odd_matrix(map.odd_of[j]) += map.odd_sign[j] * matrix_row(j);
         odd_source(map.odd_of[j]) += map.odd_sign[j] * source_row(j);
       }
-      s.odd.rhs.row(o) = -odd_source * sigma.odd;
+      b.odd_matrix.row(o) = odd_matrix;
+      b.odd_source.row(o) = odd_source;
     }
   }
+  return b;
+}
+
+MirroredBieSystem mirrored_system(MirroredBlocks blocks, const MirrorSplit& sigma) {
+  MirroredBieSystem s;
+  s.even.rhs = -(blocks.even_source * sigma.even);
+  s.odd.rhs = -(blocks.odd_source * sigma.odd);
+  blocks.even_source.resize(0, 0);
+  blocks.odd_source.resize(0, 0);
+  s.even.matrix = blocks.even_matrix;  // to the column-major layout LAPACK takes
+  blocks.even_matrix.resize(0, 0);
+  s.odd.matrix = blocks.odd_matrix;
   return s;
+}
+
+MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
+                                    const MirrorMap& map, const MirrorSplit& sigma,
+                                    const AssemblyOptions& options) {
+  return mirrored_system(mirrored_blocks(mesh, images, map, BlockPart::all, options), sigma);
 }
 
 double field_potential(const Mesh& mesh, const WallImages& images, const Eigen::VectorXd& phi,

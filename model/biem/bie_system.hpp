@@ -44,6 +44,23 @@ MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
                                     const MirrorMap& map, const MirrorSplit& sigma,
                                     const AssemblyOptions& options = {});
 
+// The folded blocks behind a MirroredBieSystem before any σ: the matrices 2πI − D and the source
+// matrices S, even and odd, of the body's own panels, of their wall images, or of both. A rigid
+// body's own block does not change when it is placed (docs/architecture.md, model/ item 3), so
+// a sweep keeps it (BodyBlockCache) and adds the images' block of each case.
+// Row-major: each assembling thread writes whole rows of its own (column-major rows written by
+// two threads share cache lines, which cost more than the far-field kernels themselves).
+struct MirroredBlocks {
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Rows even_matrix, odd_matrix;
+  Rows even_source, odd_source;
+};
+enum class BlockPart { all, body, images };
+MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const MirrorMap& map,
+                               BlockPart part, const AssemblyOptions& options = {});
+// The systems for these σ; takes the blocks (pass a copy to keep them), freeing the sources.
+MirroredBieSystem mirrored_system(MirroredBlocks blocks, const MirrorSplit& sigma);
+
 // The perturbation potential at a field point p in the fluid (4π φ(p) = Σ φ_j D_j(p) − Σ σ_j
 // S_j(p), images included), and its gradient: the perturbation velocity there.
 double field_potential(const Mesh& mesh, const WallImages& images, const Eigen::VectorXd& phi,

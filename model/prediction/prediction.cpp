@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
@@ -81,7 +82,8 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
 // the process may have.
 void check_memory(const Mesh& mesh, const PredictOptions& options, bool mirrored) {
   const int columns = options.added_mass ? 7 : 1;
-  const double need = dense_solve_bytes(mesh.size(), columns, mirrored);
+  double need = dense_solve_bytes(mesh.size(), columns, mirrored);
+  if (mirrored && options.body_block) need += BodyBlockCache::bytes(mesh.size());
   const MemoryLimit limit =
       options.memory_limit ? MemoryLimit{*options.memory_limit,
                                          "the limit given is " + gigabytes(*options.memory_limit)}
@@ -97,7 +99,8 @@ void check_memory(const Mesh& mesh, const PredictOptions& options, bool mirrored
 // the full system.
 SolveResult solve_potentials(const Mesh& mesh, const WallImages& images,
                              const std::optional<MirrorMap>& map, const Eigen::MatrixXd& sigma,
-                             const PredictOptions& options, Timing& timing) {
+                             const PredictOptions& options, Prediction& out) {
+  Timing& timing = out.timing;
   const auto solver = options.solver ? options.solver : default_solver();
   auto t0 = Clock::now();
   if (!map) {
@@ -109,20 +112,33 @@ SolveResult solve_potentials(const Mesh& mesh, const WallImages& images,
     return solved;
   }
   const MirrorSplit split = split_even_odd(*map, sigma);
-  const MirroredBieSystem system = assemble_mirrored(mesh, images, *map, split, options.assembly);
+  MirroredBlocks blocks;
+  if (options.body_block) {
+    const int reused = options.body_block->reuses();
+    blocks = mirrored_blocks(mesh, images, *map, BlockPart::images, options.assembly);
+    const MirroredBlocks& body = options.body_block->blocks(mesh, *map, options.assembly);
+    out.body_block_reused = options.body_block->reuses() > reused;
+    blocks.even_matrix += body.even_matrix;
+    blocks.odd_matrix += body.odd_matrix;
+    blocks.even_source += body.even_source;
+    blocks.odd_source += body.odd_source;
+  } else {
+    blocks = mirrored_blocks(mesh, images, *map, BlockPart::all, options.assembly);
+  }
+  const MirroredBieSystem system = mirrored_system(std::move(blocks), split);
   timing.assemble = seconds_since(t0);
   t0 = Clock::now();
   const SolveResult even = solver->solve(system.even.matrix, system.even.rhs);
   const SolveResult odd = solver->solve(system.odd.matrix, system.odd.rhs);
-  SolveResult out;
-  out.x = join_even_odd(*map, even.x, odd.x);
+  SolveResult both;
+  both.x = join_even_odd(*map, even.x, odd.x);
   // The full matrix is block-diagonal in the even/odd basis: its residual and its condition
   // are those of the worse half.
-  out.residual = std::max(even.residual, odd.residual);
-  out.rcond = std::min(even.rcond, odd.rcond);
-  out.iterations = std::max(even.iterations, odd.iterations);
+  both.residual = std::max(even.residual, odd.residual);
+  both.rcond = std::min(even.rcond, odd.rcond);
+  both.iterations = std::max(even.iterations, odd.iterations);
   timing.solve = seconds_since(t0);
-  return out;
+  return both;
 }
 
 void require_finite(bool ok, const char* what) {
@@ -184,7 +200,7 @@ Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& opt
   const Eigen::MatrixXd modes = options.added_mass ? generalized_normals(mesh) : Eigen::MatrixXd();
   if (options.added_mass) sigma.rightCols(6) = modes;
   const SolveResult solved =
-      solve_potentials(mesh, WallImages(mesh), map, sigma, options, out.timing);
+      solve_potentials(mesh, WallImages(mesh), map, sigma, options, out);
   out.residual = solved.residual;
   out.rcond = solved.rcond;
 

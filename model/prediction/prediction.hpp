@@ -9,6 +9,7 @@
 
 #include "common/load.hpp"
 #include "model/biem/bie_system.hpp"
+#include "model/biem/body_block.hpp"
 #include "model/biem/coefficients.hpp"
 #include "model/geometry/mesh.hpp"
 #include "model/biem/solver.hpp"
@@ -30,6 +31,10 @@ struct PredictOptions {
   // image in y = 0 (exact: the same answer as the full system to rounding); false forces the
   // full dense system (the reference the fast paths are tested and benchmarked against).
   bool mirror_symmetry = true;
+  // Keeps the body-on-body blocks of a mirrored solve for the next call with a rigid motion of
+  // the same mesh, which then assembles only the wall images' part (exact: the same numbers).
+  // sweep() makes one when none is given; null = assemble everything every time.
+  std::shared_ptr<BodyBlockCache> body_block;
   // The memory the solve may use, bytes; none = what the machine has (available_memory()).
   // predict() refuses a mesh whose dense solve would need more (tests inject a small one).
   std::optional<double> memory_limit;
@@ -55,6 +60,7 @@ struct Prediction {
   double residual = 0.0;                 // relative residual of the solve
   double rcond = 0.0;                    // reciprocal condition estimate (0 when unknown)
   bool mirrored = false;                 // solved as two mirror-symmetric halves
+  bool body_block_reused = false;        // the body's own blocks came from options.body_block
   Timing timing;
 };
 

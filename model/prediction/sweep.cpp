@@ -2,6 +2,7 @@
 #include "model/prediction/sweep.hpp"
 
 #include <chrono>
+#include <memory>
 
 namespace tl::model {
 
@@ -19,15 +20,19 @@ std::vector<SweepRow> sweep(const std::vector<SweepCase>& cases, const MeshForCa
                             const SweepProgress& progress) {
   std::vector<SweepRow> rows;
   rows.reserve(cases.size());
+  // One rigid body: its own blocks are computed once and each case adds only its images'.
+  PredictOptions each = options;
+  if (!each.body_block) each.body_block = std::make_shared<BodyBlockCache>();
   int done = 0;
   for (const SweepCase& c : cases) {
     const auto t0 = std::chrono::steady_clock::now();
     const Mesh mesh = mesh_for(c);
-    const Prediction p = predict(mesh, flow, options);
+    const Prediction p = predict(mesh, flow, each);
     SweepRow row;
     row.at = c;
     row.coefficients = p.coefficients;
     row.panels = p.panels;
+    row.body_block_reused = p.body_block_reused;
     row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rows.push_back(row);
     if (progress) progress(++done, static_cast<int>(cases.size()));

@@ -18,6 +18,7 @@ struct SweepRow {
   Coefficients coefficients;
   int panels = 0;
   double seconds = 0.0;  // wall-clock time of this case, meshing included
+  bool body_block_reused = false;  // the body's own blocks were the sweep's kept ones
 };
 
 // Builds the placed mesh for one case (the caller keeps the vehicle and its spline, so nothing
@@ -30,7 +31,9 @@ using SweepProgress = std::function<void(int, int)>;
 std::vector<SweepCase> sweep_grid(const std::vector<double>& pitches_deg,
                                   const std::vector<double>& gaps_over_d);
 
-// Runs the cases; added mass is not computed in a sweep unless options ask for it.
+// Runs the cases; added mass is not computed in a sweep unless options ask for it. The body's
+// own blocks are kept from case to case (options.body_block, made here when null) and reused
+// for every mesh checked to be a rigid motion of the one they were made for.
 std::vector<SweepRow> sweep(const std::vector<SweepCase>& cases, const MeshForCase& mesh_for,
                             const Flow& flow, const PredictOptions& options,
                             const SweepProgress& progress = {});

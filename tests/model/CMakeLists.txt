@@ -13,7 +13,8 @@ tl_add_test(test_model_biem
           biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp biem/test_mirror_symmetry.cpp
           biem/test_far_field.cpp
   LIBS tl_model tl_test_support)
-tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp LIBS tl_model tl_test_support)
+tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp prediction/test_sweep_reuse.cpp
+  LIBS tl_model tl_test_support)
 tl_add_test(test_model_biem_heavy SOURCES biem/test_biem_convergence_heavy.cpp LIBS tl_model
   LABELS heavy)
 
