@@ -123,7 +123,8 @@ SolveResult GmresSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
     if (gmres.info() != Eigen::Success) {
       std::ostringstream s;
       s << "BIEM: GMRES did not converge to " << tolerance_ << " in " << max_iterations_
-        << " iterations (error " << gmres.error() << ")";
+        << " iterations (relative residual " << gmres.error() << " at right-hand side " << c
+        << "); no answer is returned";
       throw NumericalError(s.str());
     }
   }

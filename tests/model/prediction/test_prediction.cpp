@@ -132,6 +132,24 @@ TEST(Solver, SingularOrNonFiniteSystemsAreNumericalErrorsNotNaN) {
   EXPECT_THROW(DenseLuSolver().solve(ill, b), NumericalError);
 }
 
+TEST(Solver, GmresThatDoesNotConvergeSaysSoWithItsResidualAndReturnsNothing) {
+  // A non-normal system GMRES cannot solve in 2 iterations to 1e-12 (a shifted cyclic shift:
+  // its Krylov space needs all 40 directions).
+  const int n = 40;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Identity(n, n);
+  for (int i = 0; i < n; ++i) a(i, (i + 1) % n) = 0.99;
+  Eigen::MatrixXd b = Eigen::MatrixXd::Ones(n, 1);
+  b(0, 0) = 4.0;
+  try {
+    GmresSolver(1e-12, 2).solve(a, b);
+    FAIL() << "an unconverged GMRES returned an answer";
+  } catch (const NumericalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("did not converge"), std::string::npos) << what;
+    EXPECT_NE(what.find("relative residual"), std::string::npos) << what;
+  }
+}
+
 TEST(Solver, GmresAgreesWithLuOnTheBieSystem) {
   const Mesh mesh = sphere_mesh(0.5, 12, 12, 0.8);
   PredictOptions lu = options(), gm = options();
