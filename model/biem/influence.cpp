@@ -1,6 +1,7 @@
 // Exact constant source and dipole potentials of a flat polygon, and their gradients.
 #include "model/biem/influence.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -9,14 +10,13 @@ namespace {
 
 using Eigen::Vector3d;
 
-// The signed solid angle of triangle (a, b, c) seen from p, positive on the side its
-// counter-clockwise normal points to (van Oosterom & Strackee 1983); equal to Newman's
-// geometric form of the constant dipole. Points exactly in the triangle's plane give 0 here
-// only when they are outside it; the caller handles in-plane points.
-double triangle_solid_angle(const Vector3d& p, const Vector3d& a, const Vector3d& b,
-                            const Vector3d& c) {
-  const Vector3d r1 = a - p, r2 = b - p, r3 = c - p;
-  const double l1 = r1.norm(), l2 = r2.norm(), l3 = r3.norm();
+// The signed solid angle of a triangle seen from p, given the vectors r_k from p to its corners
+// (counter-clockwise) and their lengths l_k, positive on the side its normal points to (van
+// Oosterom & Strackee 1983); equal to Newman's geometric form of the constant dipole. Points
+// exactly in the triangle's plane give 0 here only when they are outside it; the caller handles
+// in-plane points.
+double triangle_solid_angle(const Vector3d& r1, const Vector3d& r2, const Vector3d& r3, double l1,
+                            double l2, double l3) {
   const double triple = r1.dot(r2.cross(r3));
   const double denom = l1 * l2 * l3 + r1.dot(r2) * l3 + r1.dot(r3) * l2 + r2.dot(r3) * l1;
   // The triple product of the vectors to the vertices is negative on the normal side.
@@ -27,28 +27,31 @@ double triangle_solid_angle(const Vector3d& p, const Vector3d& a, const Vector3d
 
 Influence influence(const Vector3d& p, const FlatPanel& f) {
   Influence out;
+  // The vectors to the corners and their lengths, shared by the solid angle and the edge terms.
+  std::array<Vector3d, 4> r;
+  std::array<double, 4> l{};
+  for (int k = 0; k < f.count; ++k) {
+    r[k] = f.vertex[k] - p;
+    l[k] = r[k].norm();
+  }
   const double z = (p - f.centroid).dot(f.normal);
   // In the panel's plane the dipole potential is zero outside the panel and has the principal
   // value zero on it; the tolerance is far below any collocation distance of a real mesh.
   const bool in_plane = std::abs(z) <= 1e-10 * f.radius;
   if (!in_plane) {
-    out.dipole = triangle_solid_angle(p, f.vertex[0], f.vertex[1], f.vertex[2]);
-    if (f.count == 4) out.dipole += triangle_solid_angle(p, f.vertex[0], f.vertex[2], f.vertex[3]);
+    out.dipole = triangle_solid_angle(r[0], r[1], r[2], l[0], l[1], l[2]);
+    if (f.count == 4) out.dipole += triangle_solid_angle(r[0], r[2], r[3], l[0], l[2], l[3]);
   }
   // Source (Newman 1986 eq. 3.10 in vector form): Σ_e q_e ln((r_a + r_b + d)/(r_a + r_b − d)) − z
   // Ω, q_e the signed in-plane distance of p's projection to edge e (positive inside).
   double sum = 0.0;
-  double ra = (p - f.vertex[0]).norm();
   for (int e = 0; e < f.count; ++e) {
-    const Vector3d& a = f.vertex[e];
-    const Vector3d& b = f.vertex[(e + 1) % f.count];
-    const double rb = (p - b).norm();
+    const int next = e + 1 == f.count ? 0 : e + 1;
     const double d = f.edge_length[e];
-    const double q = (a - p).dot(f.edge_normal[e]);
-    const double s = ra + rb;
+    const double q = r[e].dot(f.edge_normal[e]);
+    const double s = l[e] + l[next];
     // s − d vanishes only on the edge itself, where q = 0 and the term's limit is 0.
     if (s - d > 1e-14 * d) sum += q * std::log((s + d) / (s - d));
-    ra = rb;
   }
   out.source = sum - z * out.dipole;
   return out;
