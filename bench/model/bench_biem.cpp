@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "model/biem/influence.hpp"
 #include "model/biem/openmp_policy.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/profile.hpp"
@@ -110,6 +111,34 @@ void run_sweep() {
               rows.size(), total, total / static_cast<double>(rows.size()), reused, peak_rss_gb());
 }
 
+// The cost of one kernel evaluation, one thread: the exact flat-panel kernel and the far-field
+// expansion, over field points 3–10 panel sizes away (the figure to beat: 140 ns).
+void run_kernels() {
+  using Eigen::Vector3d;
+  const FlatPanel f = flat_panel(
+      {Vector3d(0, 0, 0), Vector3d(0.1, 0.01, 0), Vector3d(0.1, 0.1, 0.01), Vector3d(0, 0.09, 0)}, 4);
+  const PanelMultipole m = panel_multipole(f);
+  const int n = 2000000;
+  auto point = [](int i) {
+    return Vector3d(0.01 * (i % 97), 0.013 * (i % 89) + 0.3, 0.02 * (i % 83) + 0.1);
+  };
+  double sink = 0.0;
+  auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    const Influence c = influence(point(i), f);
+    sink += c.source + c.dipole;
+  }
+  const double exact_ns = 1e9 * seconds_since(t0) / n;
+  t0 = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    const Influence c = influence_far(point(i), m);
+    sink += c.source + c.dipole;
+  }
+  const double far_ns = 1e9 * seconds_since(t0) / n;
+  std::printf("kernel, one thread: exact %.1f ns, far field %.1f ns per evaluation (checksum %.6g)\n",
+              exact_ns, far_ns, sink);
+}
+
 }  // namespace
 
 TL_PASSIVE_OPENMP_WAIT;  // as tunnellab does
@@ -131,6 +160,7 @@ int main(int argc, char** argv) {
     std::printf("threads: %d OpenMP, %u hardware; OMP_WAIT_POLICY=%s\n", omp_get_max_threads(),
                 std::thread::hardware_concurrency(),
                 std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(PASSIVE)");
+    run_kernels();
     std::printf("%-22s %6s %7s %8s %8s %7s %8s %7s %8s %9s %8s %8s %8s %8s\n", "case", "panels",
                 "mesh s", "assem s", "solve s", "post s", "total s", "peak GB", "residual", "Cs",
                 "exact s", "speed-up", "dCs", "dm/m");
