@@ -19,9 +19,12 @@ add_library(tl_model STATIC
   io/vehicle_file.cpp
   biem/added_mass.cpp
   biem/bie_system.cpp
+  biem/body_block.cpp
   biem/coefficients.cpp
   biem/images.cpp
   biem/influence.cpp
+  biem/mirror_symmetry.cpp
+  biem/openmp_policy.cpp
   biem/pressure_forces.cpp
   biem/solver.cpp
   biem/surface_velocity.cpp
@@ -30,6 +33,7 @@ add_library(tl_model STATIC
   prediction/vehicle_prediction.cpp
 )
 target_link_libraries(tl_model PUBLIC tl_common Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_link_libraries(tl_model PRIVATE PkgConfig::OPENBLAS)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(tl_model PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -5,6 +5,7 @@
 
 #include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
+#include "model/biem/mirror_symmetry.hpp"
 #include "model/geometry/mesh.hpp"
 
 namespace tl::model {
@@ -19,15 +20,46 @@ struct BieSystem {
 };
 
 struct AssemblyOptions {
-  // Use the point source/dipole approximation beyond this many panel radii (0 = exact
-  // everywhere). tests/model/test_influence.cpp measures the error of the default it may take.
-  double far_field_ratio = 0.0;
+  // Use the second-order far-field expansion (influence_far) of a panel beyond this many of its
+  // radii (0 = exact everywhere). tests/model/biem/test_far_field.cpp bounds the default's
+  // effect on Cs, Cm and the added mass below 1e-4 relative.
+  double far_field_ratio = 5.0;
 };
 
 // Assembles the matrix and one right-hand side per column of `sigma` (N x m normal velocities).
 // `images` are WallImages(mesh) of this same mesh: with a wall, every panel's image is included.
 BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::MatrixXd& sigma,
                    const AssemblyOptions& options = {});
+
+// The same equations split by the mesh's mirror symmetry (y = 0): the even part of φ solves
+// even.matrix x = even.rhs on map.even_panels, the odd part odd.matrix x = odd.rhs on
+// map.odd_panels (A_e = A_rr + A_rr', A_o = A_rr − A_rr' for the representatives r and their
+// mirrors r'). `sigma` is split by split_even_odd(map, ·): each column gives one even and one
+// odd right-hand side. Half the kernel evaluations of assemble(), two systems of half the size.
+struct MirroredBieSystem {
+  BieSystem even;
+  BieSystem odd;
+};
+MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
+                                    const MirrorMap& map, const MirrorSplit& sigma,
+                                    const AssemblyOptions& options = {});
+
+// The folded blocks behind a MirroredBieSystem before any σ: the matrices 2πI − D and the source
+// matrices S, even and odd, of the body's own panels, of their wall images, or of both. A rigid
+// body's own block does not change when it is placed (docs/architecture.md, model/ item 3), so
+// a sweep keeps it (BodyBlockCache) and adds the images' block of each case.
+// Row-major: each assembling thread writes whole rows of its own (column-major rows written by
+// two threads share cache lines, which cost more than the far-field kernels themselves).
+struct MirroredBlocks {
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Rows even_matrix, odd_matrix;
+  Rows even_source, odd_source;
+};
+enum class BlockPart { all, body, images };
+MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const MirrorMap& map,
+                               BlockPart part, const AssemblyOptions& options = {});
+// The systems for these σ; takes the blocks (pass a copy to keep them), freeing the sources.
+MirroredBieSystem mirrored_system(MirroredBlocks blocks, const MirrorSplit& sigma);
 
 // The perturbation potential at a field point p in the fluid (4π φ(p) = Σ φ_j D_j(p) − Σ σ_j
 // S_j(p), images included), and its gradient: the perturbation velocity there.

@@ -72,6 +72,9 @@ TEST(Predict, RejectsAStreamTowardsTheWallButTakesOneAcrossTheBody) {
 TEST(Predict, RefusesAMeshTooLargeForMemoryBeforeAssembling) {
   // The dense matrix and its LU copy: 16 N^2 bytes, 130 GB for 90000 panels.
   EXPECT_NEAR(dense_solve_bytes(90000, 7) / 1.296e11, 1.0, 1e-3);
+  // The two mirror halves, each (N/2)² with its LU copy: half of it; 10000 panels 0.8 GB.
+  EXPECT_NEAR(dense_solve_bytes(90000, 7, true) / 0.648e11, 1.0, 2e-3);  // + O(N) per panel
+  EXPECT_LT(dense_solve_bytes(10000, 7, true), 0.81e9);
   EXPECT_GT(available_memory().bytes, 0.0);    // sysconf knows this machine's memory
   const Mesh mesh = sphere_mesh(0.5, 20, 20);  // 400 panels: 2.6 MB dense, 0.3 MB the rest
   PredictOptions o = options();
@@ -127,6 +130,24 @@ TEST(Solver, SingularOrNonFiniteSystemsAreNumericalErrorsNotNaN) {
   Eigen::MatrixXd ill = Eigen::MatrixXd::Identity(4, 4);
   ill(3, 3) = 1e-15;  // rcond ~1e-15: the answer would be noise
   EXPECT_THROW(DenseLuSolver().solve(ill, b), NumericalError);
+}
+
+TEST(Solver, GmresThatDoesNotConvergeSaysSoWithItsResidualAndReturnsNothing) {
+  // A non-normal system GMRES cannot solve in 2 iterations to 1e-12 (a shifted cyclic shift:
+  // its Krylov space needs all 40 directions).
+  const int n = 40;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Identity(n, n);
+  for (int i = 0; i < n; ++i) a(i, (i + 1) % n) = 0.99;
+  Eigen::MatrixXd b = Eigen::MatrixXd::Ones(n, 1);
+  b(0, 0) = 4.0;
+  try {
+    GmresSolver(1e-12, 2).solve(a, b);
+    FAIL() << "an unconverged GMRES returned an answer";
+  } catch (const NumericalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("did not converge"), std::string::npos) << what;
+    EXPECT_NE(what.find("relative residual"), std::string::npos) << what;
+  }
 }
 
 TEST(Solver, GmresAgreesWithLuOnTheBieSystem) {
