@@ -212,6 +212,10 @@ CalibrationFile parse_calibration(std::string_view text, const std::string& sour
 }
 
 void save_calibration(const CalibrationFile& file, const std::filesystem::path& path) {
+  // A file made by hand, or by a caller that skipped fit_calibration, is checked once more:
+  // JSON has no NaN, and a checksummed null would only be refused at the next run.
+  if (auto why = report_refusal(file.report))
+    throw InputError(path.string(), 0, "calibration refused", *why + "; nothing was written");
   write_file_atomically(path, to_json_text(file));
 }
 

@@ -9,11 +9,20 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 
 namespace tl::calibration {
 namespace {
 
 const char* const kCellNames[6] = {"l1", "l2", "l3", "l4", "l5", "l6"};
+
+// Scales no dynamometer reaches, so a value beyond them is a typing or unit slip, not a load.
+// A load cell's conditioned output is read by a DAQ board of ±10 V at most (amplifiers rail at
+// ±15 V): 1000 V leaves two orders of margin. A tunnel balance carries tens to thousands of
+// newtons: 1e9 in any of the lab's load units (lb, N; lb·in up to N·mm) is a thousand tonnes or
+// more. Below both, every product and sum of the fit stays many orders inside double range.
+constexpr double kMaxReadingVolts = 1e3;
+constexpr double kMaxAppliedLoad = 1e9;
 
 std::string join_names(const std::vector<std::string>& names) {
   std::string s;
@@ -77,6 +86,16 @@ std::optional<std::string> refusal_of(const Eigen::MatrixXd& Lt, const Eigen::Ma
         return "case '" + cases[k].name +
                "': " + std::string(kLoadNames[static_cast<std::size_t>(j)]) +
                " is not a finite number";
+      if (check_readings && std::abs(cases[k].readings(j)) > kMaxReadingVolts)
+        return "case '" + cases[k].name + "': " + kCellNames[j] + " = " +
+               short_number(cases[k].readings(j)) +
+               " V is beyond any load cell's output (at most " + short_number(kMaxReadingVolts) +
+               " V; readings are volts after the zero reading)";
+      if (std::abs(cases[k].applied(j)) > kMaxAppliedLoad)
+        return "case '" + cases[k].name +
+               "': " + std::string(kLoadNames[static_cast<std::size_t>(j)]) + " = " +
+               short_number(cases[k].applied(j)) + " is beyond any tunnel balance's load (at most " +
+               short_number(kMaxAppliedLoad) + " in the file's units)";
     }
   }
   if (auto p = rank_problem(Ft, load_names(), " is never loaded", " are never loaded",
@@ -194,7 +213,28 @@ void add_leave_one_out(const Eigen::MatrixXd& Lt, const Eigen::MatrixXd& Ft, Cal
   r.loo_rms_percent = percent_of(r.loo_rms, r.max_applied);
 }
 
+bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+
 }  // namespace
+
+std::optional<std::string> report_refusal(const CalibrationReport& r) {
+  const std::pair<const char*, bool> parts[] = {
+      {"the matrix C", all_finite(r.C)},
+      {"the residuals", all_finite(r.residuals)},
+      {"the residual covariance", all_finite(r.residual_covariance)},
+      {"the standard errors", all_finite(r.std_error) && all_finite(r.gram_inverse)},
+      {"the condition number", std::isfinite(r.condition)},
+      {"the sensitivity C⁻¹", all_finite(r.sensitivity) && all_finite(r.cell_share)},
+      {"the cross-talk", all_finite(r.cross_talk)},
+      {"the leave-one-out residuals", !r.has_leave_one_out || all_finite(r.loo_residuals)},
+  };
+  for (const auto& [what, finite] : parts)
+    if (!finite)
+      return std::string(what) +
+             " came out not finite (NaN or overflow): the readings or loads are out of any "
+             "usable scale; check the cases' units and values";
+  return std::nullopt;
+}
 
 Matrix6 least_squares_matrix(const Eigen::MatrixXd& readings_n_by_6,
                              const Eigen::MatrixXd& applied_n_by_6) {
@@ -232,6 +272,8 @@ CalibrationReport fit_calibration(const LoadCases& cases, const std::string& sou
   add_sensitivity(r);
   r.cross_talk = cross_talk(Ft, fitted);
   if (Lt.rows() >= 7) add_leave_one_out(Lt, Ft, r);
+  // The inputs were checked, but a result is what gets stored: check it too.
+  if (auto why = report_refusal(r)) throw InputError(source, 0, "calibration refused", *why);
   return r;
 }
 

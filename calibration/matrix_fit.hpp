@@ -58,9 +58,14 @@ struct CalibrationReport {
 // and computes the report. Refuses with tl::InputError (and a message a person can act on):
 //   fewer than 6 cases; a non-finite reading or load (naming the case and column);
 //   applied loads of rank < 6 ("Mx, My, Mz are never loaded", or the combination never
-//   excited); readings of rank < 6 (naming the load cells that never respond or are dependent).
+//   excited); readings of rank < 6 (naming the load cells that never respond or are dependent);
+//   a reading or load beyond any balance's scale; and a report with anything not finite.
 // `source` (a file name) prefixes the messages.
 CalibrationReport fit_calibration(const LoadCases& cases, const std::string& source = {});
+
+// Why a computed report must not be used or stored (some part of it is NaN or infinite), or
+// nothing when it can be.
+std::optional<std::string> report_refusal(const CalibrationReport& report);
 
 // The plain least-squares C alone (same QR), for refits and checks.
 Matrix6 least_squares_matrix(const Eigen::MatrixXd& readings_n_by_6,

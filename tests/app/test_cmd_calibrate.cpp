@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -72,6 +73,40 @@ TEST(CalibrateCommand, PureForcesAreRefusedWritingNothing) {
   EXPECT_THAT(r.err, HasSubstr("Mx, My, Mz are never loaded"));
   EXPECT_TRUE(r.out.empty());
   EXPECT_FALSE(fs::exists(dir / "cal.json"));
+}
+
+// One absurd cell used to give a NaN C, exit 0 and a checksummed file a later run refused.
+TEST(CalibrateCommand, AbsurdValuesAreRefusedWritingNothing) {
+  const auto dir = temp_dir();
+  struct Edit {
+    std::string name;
+    std::function<void(LoadCases&)> apply;
+    std::string says;
+  };
+  const std::vector<Edit> edits = {
+      {"reading", [](LoadCases& c) { c[0].readings(0) = 1e308; }, "l1 = 1e+308 V is beyond"},
+      {"load", [](LoadCases& c) { c[0].applied(0) = 1e200; }, "Fx = 1e+200 is beyond"},
+      {"scaled",
+       [](LoadCases& c) {
+         for (auto& k : c) {
+           k.readings *= 1e300;
+           k.applied *= 1e300;
+         }
+       },
+       "V is beyond any load cell's output"},
+  };
+  for (const Edit& e : edits) {
+    CasesTable t;
+    t.cases = testing::exact_cases(testing::table_5_2(), testing::known_C());
+    e.apply(t.cases);
+    const fs::path csv = dir / (e.name + ".csv"), out = dir / (e.name + ".json");
+    { std::ofstream(csv) << format_cases_csv(t); }
+    const auto r = run("calibrate --cases " + csv.string() + " --out " + out.string(), dir);
+    EXPECT_EQ(r.status, 2) << e.name;
+    EXPECT_THAT(r.err, HasSubstr(csv.string())) << e.name;
+    EXPECT_THAT(r.err, HasSubstr(e.says)) << e.name;
+    EXPECT_FALSE(fs::exists(out)) << e.name;
+  }
 }
 
 TEST(CalibrateCommand, ABadCsvLineIsNamed) {

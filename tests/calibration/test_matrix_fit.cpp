@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
+#include <random>
 
 #include "calibration/matrix_fit.hpp"
 #include "common/error.hpp"
@@ -180,6 +181,59 @@ TEST(MatrixFit, RefusesANonFiniteReadingNamingTheCaseAndCell) {
   cases = exact_cases(table_5_2(), known_C());
   cases[0].applied(5) = INFINITY;
   EXPECT_THAT(refusal_message(cases), HasSubstr("Mz is not a finite number"));
+}
+
+// Finite but absurd values used to give a NaN C with exit 0 (issue 18): each is refused at the
+// cell that carries it, before any arithmetic can overflow.
+TEST(MatrixFit, RefusesAReadingBeyondAnyLoadCellsOutput) {
+  auto cases = exact_cases(table_5_2(), known_C());
+  cases[4].readings(1) = 1e308;
+  EXPECT_THAT(refusal_message(cases),
+              HasSubstr("case '2 10 lb': l2 = 1e+308 V is beyond any load cell's output"));
+}
+
+TEST(MatrixFit, RefusesALoadBeyondAnyBalance) {
+  auto cases = exact_cases(table_5_2(), known_C());
+  cases[0].applied(0) = 1e200;
+  EXPECT_THAT(refusal_message(cases), HasSubstr("Fx = 1e+200 is beyond any tunnel balance's load"));
+}
+
+TEST(MatrixFit, RefusesEveryValueScaledBy1e300) {
+  auto cases = exact_cases(table_5_2(), known_C());
+  for (auto& c : cases) {
+    c.readings *= 1e300;
+    c.applied *= 1e300;
+  }
+  EXPECT_THAT(refusal_message(cases), HasSubstr("beyond any load cell's output"));
+}
+
+// The bounds are not tight: a balance read in hundreds of volts with loads in the millions (say
+// a big balance in N·mm) still calibrates to its own C.
+TEST(MatrixFit, LargeButPlausibleScalesStillCalibrate) {
+  auto cases = exact_cases(table_5_2(), known_C());
+  for (auto& c : cases) {
+    c.readings *= 100.0;  // the largest reading becomes a few hundred volts
+    c.applied *= 1e3;
+  }
+  const CalibrationReport r = fit_calibration(cases);
+  // Exact cases: C is known_C scaled by 1e3/100, to the QR's rounding (1e-10 of C's size).
+  EXPECT_LT((r.C - 10.0 * known_C()).norm(), 1e-10 * (10.0 * known_C()).norm());
+}
+
+TEST(MatrixFit, AReportWithAnythingNotFiniteIsRefusedAndNamed) {
+  std::mt19937_64 rng(7);
+  const CalibrationReport good =
+      fit_calibration(noisy_cases(exact_cases(table_5_2(), known_C()), rng, 0.02));
+  EXPECT_FALSE(report_refusal(good).has_value());
+  CalibrationReport bad = good;
+  bad.C(2, 3) = std::nan("");
+  EXPECT_THAT(report_refusal(bad).value_or(""), HasSubstr("the matrix C came out not finite"));
+  bad = good;
+  bad.residuals(5, 0) = INFINITY;
+  EXPECT_THAT(report_refusal(bad).value_or(""), HasSubstr("the residuals came out not finite"));
+  bad = good;
+  bad.condition = INFINITY;
+  EXPECT_THAT(report_refusal(bad).value_or(""), HasSubstr("condition number"));
 }
 
 TEST(MatrixFit, PureForcesAreRefusedNamingMxMyMz) {
