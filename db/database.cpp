@@ -2,6 +2,7 @@
 #include "db/database.hpp"
 
 #include <SQLiteCpp/Statement.h>
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,6 +11,7 @@
 #include <fstream>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "common/version.hpp"
 #include "db/hashes.hpp"
 #include "db/migrations.hpp"
@@ -45,7 +47,7 @@ namespace {
 // Looks at an existing file without writing to it and returns its schema version, or refuses
 // it. The SQLite header is checked by hand first, so a file that is not SQLite at all is never
 // handed to SQLite.
-int inspect_existing(const fs::path& path) {
+int inspect_existing(const fs::path& path, int busy_timeout_ms) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) refuse(path, "is not a regular file");
   const auto size = fs::file_size(path, ec);
@@ -56,7 +58,9 @@ int inspect_existing(const fs::path& path) {
   if (!has_sqlite_header(path))
     refuse(path, "is not a TunnelLab database (it is not an SQLite database file)");
   try {
-    SQLite::Database probe(path.string(), SQLite::OPEN_READONLY);
+    // The probe waits for a writer as long as the connection after it will: a recorder that
+    // closes a large WAL holds its lock for a moment, and a reader must not fail for that.
+    SQLite::Database probe(path.string(), SQLite::OPEN_READONLY, busy_timeout_ms);
     const auto app_id = probe.execAndGet("PRAGMA application_id").getInt64();
     if (app_id != kApplicationId)
       refuse(path,
@@ -80,6 +84,13 @@ int inspect_existing(const fs::path& path) {
     return version;
   } catch (const tl::StorageError&) {
     throw;
+  } catch (const SQLite::Exception& e) {
+    const int code = e.getErrorCode() & 0xff;  // the primary code of an extended one
+    if (code == SQLITE_BUSY || code == SQLITE_LOCKED)
+      refuse(path, "is busy: another process has held it locked for more than " +
+                       short_number(busy_timeout_ms / 1000.0) +
+                       " s (a recorder finishing a checkpoint?); try again in a moment");
+    refuse(path, std::string("cannot be read as a TunnelLab database (") + e.what() + ")");
   } catch (const std::exception& e) {
     refuse(path, std::string("cannot be read as a TunnelLab database (") + e.what() + ")");
   }
@@ -135,7 +146,7 @@ Database::Database(fs::path path, OpenOptions options) : path_(std::move(path)),
                              path_.string() + "`)");
     create_new(path_, options_);
   }
-  const int version = inspect_existing(path_);
+  const int version = inspect_existing(path_, options_.busy_timeout_ms);
   try {
     if (options_.mode == OpenMode::ReadOnly) {
       // An older schema is opened as it is (for `db check`); the Reader refuses it.

@@ -20,17 +20,19 @@ enum class OpenMode {
 };
 
 enum class Durability {
+  // synchronous=FULL in WAL: every commit survives a power cut as well as the death of the
+  // process (one fsync per commit, a few ms). The default: a tunnel point takes seconds, so the
+  // fsync costs nothing a person can notice, and the last points of a day are never at risk.
+  PowerLoss,
   // synchronous=NORMAL in WAL: every commit survives the death of the process (kill -9) because
   // it is in the WAL file before COMMIT returns; a power cut may lose the last commits but never
-  // corrupts the file. The default: 1,000 points a second.
+  // corrupts the file. For bulk writers that can redo their work (benchmarks, tests).
   Process,
-  // synchronous=FULL: every commit also survives a power cut (one fsync per commit).
-  PowerLoss,
 };
 
 struct OpenOptions {
   OpenMode mode = OpenMode::ReadWrite;
-  Durability durability = Durability::Process;
+  Durability durability = Durability::PowerLoss;
   int busy_timeout_ms = 5000;  // how long to wait for another writer before failing
 };
 

@@ -3,6 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <memory>
+#include <thread>
+
 #include "common/error.hpp"
 #include "db/database.hpp"
 #include "db/reader.hpp"
@@ -57,7 +61,6 @@ TEST(DatabaseOpen, CreatesWalDatabaseWithIdentityAndCurrentSchema) {
     Database db(file, with_mode(OpenMode::CreateOrOpen));
     EXPECT_EQ(db.schema_version(), current_schema_version());
     EXPECT_EQ(db.sql().execAndGet("PRAGMA foreign_keys").getInt(), 1);
-    EXPECT_EQ(db.sql().execAndGet("PRAGMA synchronous").getInt(), 1);  // 1 = NORMAL
     EXPECT_EQ(db.sql().execAndGet("PRAGMA journal_mode").getString(), "wal");
   }
   // No temporary file left behind by the create-then-rename, and the
@@ -74,12 +77,56 @@ TEST(DatabaseOpen, CreatesWalDatabaseWithIdentityAndCurrentSchema) {
             current_schema_version());
 }
 
-TEST(DatabaseOpen, PowerLossDurabilitySetsSynchronousFull) {
+// Recording is power-safe unless a bulk writer asks otherwise (issue 18).
+TEST(DatabaseOpen, TheDefaultDurabilitySurvivesAPowerCut) {
   TempDir dir;
-  OpenOptions o = with_mode(OpenMode::CreateOrOpen);
-  o.durability = Durability::PowerLoss;
-  Database db(dir / "lab.tldb", o);
+  Database db(dir / "lab.tldb", with_mode(OpenMode::CreateOrOpen));
   EXPECT_EQ(db.sql().execAndGet("PRAGMA synchronous").getInt(), 2);  // 2 = FULL
+  OpenOptions o = with_mode(OpenMode::ReadWrite);
+  o.durability = Durability::Process;
+  Database bulk(dir / "lab.tldb", o);
+  EXPECT_EQ(bulk.sql().execAndGet("PRAGMA synchronous").getInt(), 1);  // 1 = NORMAL
+}
+
+// A connection in exclusive locking mode that has written holds the file against every other
+// connection, as a recorder closing a large WAL briefly does.
+struct ExclusiveHolder {
+  explicit ExclusiveHolder(const fs::path& file)
+      : sql(file.string(), SQLite::OPEN_READWRITE) {
+    sql.exec("PRAGMA locking_mode = EXCLUSIVE");
+    sql.exec("UPDATE meta SET value = value WHERE key = 'application'");
+  }
+  SQLite::Database sql;
+};
+
+// The opening probe had no busy timeout: a reader failed at once, saying the file "cannot be
+// read as a TunnelLab database" (issue 18). It now waits like the connection after it, and a
+// lock held too long is named as such.
+TEST(DatabaseOpen, AReaderWaitsForABriefLockAndNamesALongOne) {
+  TempDir dir;
+  const fs::path file = dir / "lab.tldb";
+  { Database create(file, with_mode(OpenMode::CreateOrOpen)); }
+  {
+    auto holder = std::make_unique<ExclusiveHolder>(file);
+    std::thread release([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      holder.reset();
+    });
+    OpenOptions patient = with_mode(OpenMode::ReadOnly);
+    patient.busy_timeout_ms = 5000;  // far longer than the 0.3 s the lock is held
+    EXPECT_NO_THROW(Database reader(file, patient));
+    release.join();
+  }
+  ExclusiveHolder holder(file);
+  OpenOptions hasty = with_mode(OpenMode::ReadOnly);
+  hasty.busy_timeout_ms = 200;
+  try {
+    Database reader(file, hasty);
+    FAIL() << "opened a file another connection holds exclusively";
+  } catch (const tl::StorageError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is busy: another process has held it locked"));
+    EXPECT_THAT(e.what(), ::testing::Not(HasSubstr("cannot be read as a TunnelLab database")));
+  }
 }
 
 TEST(DatabaseOpen, MissingFileIsNotCreatedWithoutCreateMode) {
