@@ -1,6 +1,7 @@
 // tunnellab acquire: one point from the mock tunnel or a Comedi board, as a table or as JSON.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,8 @@
 #include "app/command.hpp"
 #include "app/stop_on_signal.hpp"
 #include "common/error.hpp"
+#include "common/load.hpp"
+#include "common/number_format.hpp"
 #include "daq/device_factory.hpp"
 
 namespace {
@@ -116,7 +119,22 @@ tl::daq::Point acquire_point(tl::daq::Device& dev, const std::string& name, bool
   }
 }
 
+// CLI11 reads "nan" and "inf" as numbers; a mock point built on them would be all saturated
+// samples presented as a measurement.
+void check_mock_inputs(const AcquireArgs& a) {
+  if (!std::isfinite(a.speed_mps) || a.speed_mps < 0.0)
+    throw tl::InputError("", 0, "--speed",
+                         "expected a finite tunnel speed of 0 m/s (off) or more, got " +
+                             tl::short_number(a.speed_mps));
+  for (std::size_t i = 0; i < a.load.size(); ++i)
+    if (!std::isfinite(a.load[i]))
+      throw tl::InputError("", 0, "--load",
+                           "expected six finite numbers; " + std::string(tl::kLoadNames[i]) + " is " +
+                               tl::short_number(a.load[i]));
+}
+
 void run_acquire(const AcquireArgs& a) {
+  check_mock_inputs(a);
   tl::daq::DeviceOptions opts;
   opts.mock.seed = a.seed;
   opts.mock.realtime = a.realtime;

@@ -13,6 +13,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/read_file.hpp"
+#include "common/text_encoding.hpp"
 
 namespace tl::calibration {
 namespace {
@@ -72,7 +73,7 @@ void parse_units_comment(std::string_view body, LoadUnits& units, const std::str
 
 CasesTable parse_cases_csv(std::string_view text, const std::string& file_name) {
   // Spreadsheets save "CSV UTF-8" with a byte-order mark, invisible in the header's first name.
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  text = without_bom(text);
   CasesTable table;
   std::array<int, 13> column_of{};  // kColumns index → field index
   bool have_header = false;
@@ -127,7 +128,7 @@ CasesTable parse_cases_csv(std::string_view text, const std::string& file_name) 
     if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
       name = name.substr(1, name.size() - 2);
     if (name.empty()) throw InputError(file_name, line_no, "case", "the case name is empty");
-    lc.name = std::string(name);
+    lc.name = as_utf8(name);
     if (!names.insert(lc.name).second)
       throw InputError(file_name, line_no, "case", "case '" + lc.name + "' appears twice");
     for (std::size_t c = 1; c < kColumns.size(); ++c) {

@@ -14,6 +14,7 @@
 #include "model/io/list_directed.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "common/read_file.hpp"
+#include "common/text_encoding.hpp"
 
 namespace tl::model {
 namespace {
@@ -98,6 +99,7 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
     throw InputError(file, 0, "", "is a binary file (it holds NUL bytes), not a text vehicle file");
   }
 
+  text = without_bom(text);
   ListDirectedReader rd(text, file);
   auto fail = [&](int line, const std::string& field, const std::string& what) {
     throw InputError(file, line, field, what);
@@ -107,8 +109,8 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
   v.source = file;
   v.length_unit = units.length_unit;
   v.unit_to_m = u;
-  v.name = trim(rd.read_line());
-  if (v.name.empty()) v.name = std::filesystem::path(file).stem().string();
+  v.name = as_utf8(trim(rd.read_line()));
+  if (v.name.empty()) v.name = as_utf8(std::filesystem::path(file).stem().string());
 
   // READ KN, NT, NX, KODE, H, RHO, NPITCH, PITCH
   rd.next_record();

@@ -23,6 +23,17 @@ fi
 [ $? -eq 2 ] || fail "channel 9 of 8: expected exit 2"
 grep -q "channels" "$tmp/err" || fail "channel 9 of 8: the message does not name the field"
 
+# NaN and infinity parse as numbers; the mock must not turn them into a saturated "point".
+for bad in "--speed nan" "--speed inf" "--speed -3" "--load 1,2,nan,0,0,0" "--load 0,0,0,0,0,inf"; do
+  # shellcheck disable=SC2086
+  "$TL" acquire --device mock --samples 10 $bad >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  [ $rc -eq 2 ] || fail "acquire $bad: exit $rc, expected 2"
+  grep -q -- "${bad%% *}" "$tmp/err" || fail "acquire $bad: the message does not name the option: $(cat "$tmp/err")"
+  grep -q "finite" "$tmp/err" || fail "acquire $bad: the message does not say what was expected"
+  [ -s "$tmp/out" ] && fail "acquire $bad: printed a point anyway"
+done
+
 # One point as JSON, with the keys a session reads.
 "$TL" acquire --device mock --samples 100 --rate 100 --channels 0-5 --json --seed 3 >"$tmp/a.json" || fail "mock acquire failed"
 python3 - "$tmp/a.json" <<'PY' || fail "JSON content"

@@ -50,6 +50,14 @@ TEST(CasesCsv, AByteOrderMarkFromASpreadsheetIsIgnored) {
   EXPECT_EQ(t.cases[0].name, "a");
 }
 
+// A case name typed in a Windows spreadsheet saved as "CSV" (Windows-1252) is decoded, so the
+// report's JSON and the notebook get the name the operator typed (issue 18).
+TEST(CasesCsv, ANonUtf8CaseNameIsDecoded) {
+  const auto t = parse_cases_csv(kHeader + "Fx 5 lb \xB1 arm\x96" "A,1,2,3,4,5,6,1,2,3,4,5,6\n", "c.csv");
+  ASSERT_EQ(t.cases.size(), 1u);
+  EXPECT_EQ(t.cases[0].name, "Fx 5 lb \u00B1 arm\u2013A");
+}
+
 TEST(CasesCsv, BadLinesNameTheLineAndColumn) {
   EXPECT_THAT(parse_error(kHeader + "a,1,2,3,4,5,6,1,2,3,4,5,6\nb,1,2,3,4,5,6,1,x2,3,4,5,6\n"),
               HasSubstr("c.csv:3: fy: expected a finite number, got 'x2'"));

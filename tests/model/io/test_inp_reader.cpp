@@ -300,3 +300,13 @@ TEST(InpReader, LargeButValidListIsReadQuickly) {
   const Vehicle v = parse_inp(text, "big.inp", {"m", "kg/m3"});
   EXPECT_EQ(std::get<Offsets>(v.shape).x.size(), 20000u);
 }
+
+// A Latin-1 title broke `mesh --json` and `predict --json` after the prediction was computed,
+// and a UTF-8 byte-order mark stayed in the name (issue 18): names are decoded at the reader.
+TEST(InpReader, ANonUtf8TitleIsDecodedAndAByteOrderMarkDropped) {
+  const std::string latin1 = replace(kSmall, "small lens", "V\xE9hicule \xB0");
+  EXPECT_EQ(parse_inp(latin1, "latin1.inp").name, "V\u00E9hicule \u00B0");
+  EXPECT_EQ(parse_inp("\xEF\xBB\xBF" + std::string(kSmall), "bom.inp").name, "small lens");
+  const std::string utf8 = replace(kSmall, "small lens", "V\u00E9hicule \u2013 \u00B0");
+  EXPECT_EQ(parse_inp(utf8, "utf8.inp").name, "V\u00E9hicule \u2013 \u00B0");
+}
