@@ -1,6 +1,7 @@
 // Validation of a vehicle description before it is meshed.
 #include "model/geometry/vehicle.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -15,6 +16,49 @@ namespace tl::model {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// The body's extent along its axis and its largest radius (vertical semi-axis), from its shape.
+struct Extent {
+  double x0 = 0.0, x1 = 0.0, radius = 0.0;
+};
+
+Extent extent_of(const Shape& shape) {
+  if (const auto* s = std::get_if<Spheroid>(&shape)) return {0.0, s->length, s->diameter / 2};
+  if (const auto* c = std::get_if<CappedCylinder>(&shape)) return {0.0, c->length, c->diameter / 2};
+  const auto& o = std::get<Offsets>(shape);
+  Extent e;
+  if (o.x.empty()) return e;
+  e.x0 = o.x.front();
+  e.x1 = o.x.back();
+  for (double r : o.r) e.radius = std::max(e.radius, r);
+  return e;
+}
+
+// The pivot is where the dynamometer holds the model: in its plane of symmetry (pitch turns
+// about y, and the loads' Mx and Mz vanish only about such a point) and inside the hull. A pivot
+// elsewhere is a typing slip — most often a decimal comma, "12,4 0,0 0,0" read as (12, 4, 0).
+void check_pivot(const Vehicle& v) {
+  const Extent e = extent_of(v.shape);
+  const double length = e.x1 - e.x0;
+  if (!(length > 0.0)) return;  // the shape's own checks name that
+  const double u = v.unit_to_m > 0.0 ? v.unit_to_m : 1.0;
+  auto shown = [&](const Eigen::Vector3d& p) {
+    return "(" + short_number(p.x() / u) + ", " + short_number(p.y() / u) + ", " +
+           short_number(p.z() / u) + ") " + v.length_unit;
+  };
+  auto refuse = [&](const std::string& what) {
+    throw InputError(v.source, v.pivot_line, "pivot", "the pivot " + shown(v.pivot) + " " + what);
+  };
+  // 1e-9 of the length is rounding in a unit conversion, far below any real offset.
+  if (std::abs(v.pivot.y()) > 1e-9 * length)
+    refuse("is off the body's plane of symmetry: its y must be 0 (a decimal comma? write 12.4, "
+           "not 12,4)");
+  if (v.pivot.x() < e.x0 || v.pivot.x() > e.x1 || std::abs(v.pivot.z()) > e.radius)
+    refuse("lies outside the hull, which runs from x = " + short_number(e.x0 / u) + " to " +
+           short_number(e.x1 / u) + " " + v.length_unit + " with radius at most " +
+           short_number(e.radius / u) + " " + v.length_unit +
+           "; the dynamometer holds the model at a point inside it");
+}
 
 }  // namespace
 
@@ -59,6 +103,7 @@ void validate(const Vehicle& v) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(v.pivot[i])) fail("pivot", "must be three finite numbers");
   }
+  check_pivot(v);
   const Placement& p = v.placement;
   if (!std::isfinite(p.pitch) || std::abs(p.pitch) >= kPi / 2) {
     fail("pitch", "must be finite and strictly between -90 and 90 degrees, got " +

@@ -71,6 +71,7 @@ struct Vehicle {
   double axis_ratio = 1.0;  // a/b for elliptic sections, a vertical (along z), b along y
 
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();  // m; pitch turns about it, moments about it
+  int pivot_line = 0;  // where the file gave it (0: not from a file), for error messages
   int nt = 0;                                       // panels around
   int nx = 0;                                       // panels along
   Placement placement;

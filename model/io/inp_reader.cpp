@@ -104,6 +104,16 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
   auto fail = [&](int line, const std::string& field, const std::string& what) {
     throw InputError(file, line, field, what);
   };
+  // Fortran ignores the rest of a record's last line; numbers there (before any comment) are
+  // values the file meant to give, most often a decimal comma ("12,4" reads as 12 and 4).
+  auto end_record = [&](const char* fields) {
+    if (const int extra = rd.numbers_left_on_line(); extra > 0)
+      fail(rd.line(), fields,
+           "the line holds " + std::to_string(extra) + " more number(s) than " + fields +
+               ": is a decimal comma in it? Fortran reads ',' as a separator between values "
+               "(write 12.4, not 12,4)");
+    rd.next_record();
+  };
   const double u = *unit;
   Vehicle v;
   v.source = file;
@@ -167,7 +177,7 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
   v.density = rho * density_factor;
 
   // READ ICODE, ECCENTRICITY
-  rd.next_record();
+  end_record("KN NT NX KODE H RHO NPITCH PITCH");
   const int icode = rd.read_int("ICODE");
   if (icode != 0 && icode != 1) {
     fail(rd.line(), "ICODE",
@@ -190,7 +200,7 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
   }
 
   // READ VX, VY, VZ and CX, CY, CZ
-  rd.next_record();
+  end_record("ICODE ECCENTRICITY");
   Eigen::Vector3d vel;
   vel.x() = rd.read_real("VX");
   vel.y() = rd.read_real("VY");
@@ -210,13 +220,14 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
          "the wall, got VZ = " +
              short_number(vel.z()));
   }
-  rd.next_record();
+  end_record("VX VY VZ");
   v.pivot.x() = rd.read_real("CX") * u;
   v.pivot.y() = rd.read_real("CY") * u;
   v.pivot.z() = rd.read_real("CZ") * u;
+  v.pivot_line = rd.line();
 
   // READ NCL, NCR, (X(J), J=1,KN), (R(J), J=1,KN), ESL, ESR
-  rd.next_record();
+  end_record("CX CY CZ");
   int ends[2];
   const char* end_names[2] = {"NCL", "NCR"};
   for (int e = 0; e < 2; ++e) {

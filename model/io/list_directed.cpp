@@ -123,6 +123,22 @@ ListDirectedReader::Leftover ListDirectedReader::numbers_left() const {
   return out;
 }
 
+int ListDirectedReader::numbers_left_on_line() const {
+  int count = repeat_left_;
+  if (!have_line_) return count;
+  std::size_t i = 0;
+  const std::string_view s = rest_;
+  while (i < s.size()) {
+    while (i < s.size() && (is_blank(s[i]) || s[i] == ',')) ++i;
+    std::size_t n = i;
+    while (n < s.size() && !is_blank(s[n]) && s[n] != ',') ++n;
+    if (n == i || !is_fortran_real(s.substr(i, n - i))) break;
+    ++count;
+    i = n;
+  }
+  return count;
+}
+
 ListDirectedReader::Token ListDirectedReader::next_token(const std::string& field) {
   if (repeat_left_ > 0) {
     --repeat_left_;

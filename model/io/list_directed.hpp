@@ -32,6 +32,10 @@ class ListDirectedReader {
     int first_line = 0;
   };
   Leftover numbers_left() const;
+  // Numbers left unread on the line of the last value read, up to the first word (a comment
+  // after the values is common; more numbers before it usually mean a decimal comma, "12,4",
+  // which Fortran reads as two values).
+  int numbers_left_on_line() const;
 
  private:
   struct Token {

@@ -1,4 +1,5 @@
 // The thesis's .inp reader: Fortran list-directed semantics, units, and every kind of bad input.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -88,14 +89,15 @@ TEST(InpReader, SmallFileWithPitchWallAndEccentricity) {
 
 TEST(InpReader, ValuesMayRunAcrossLinesWithCommasAndTheRestOfTheLastLineIsIgnored) {
   // KN..PITCH spread over three lines with commas; the words after ICODE ECC and after the
-  // pivot are ignored; a trailing number on the VX line is ignored too (each READ starts anew).
+  // pivot are ignored (each READ starts anew). A trailing number is not: see
+  // ADecimalCommaIsRefusedOnTheLineThatHasIt.
   const std::string text =
       "header\n"
       "5, 8,\n"
       "10 ,1 3.0\n"
       "1.94,0, 0.  and a comment\n"
       "0 1. words here\n"
-      "2.0 0.0 0.0 99.0\n"
+      "2.0 0.0 0.0\n"
       "2.0,0.0,0.0 pivot\n"
       "4 0 0\n"
       "1 2 3\n"
@@ -105,7 +107,7 @@ TEST(InpReader, ValuesMayRunAcrossLinesWithCommasAndTheRestOfTheLastLineIsIgnore
   EXPECT_EQ(v.nt, 8);
   EXPECT_EQ(v.nx, 10);
   EXPECT_EQ(*v.placement.wall_height, 3.0);
-  EXPECT_EQ(v.velocity->x(), 2.0);  // not 99: VX VY VZ is its own READ
+  EXPECT_EQ(v.velocity->x(), 2.0);
   EXPECT_EQ(std::get<Offsets>(v.shape).r[2], 1.0);
 }
 
@@ -309,4 +311,35 @@ TEST(InpReader, ANonUtf8TitleIsDecodedAndAByteOrderMarkDropped) {
   EXPECT_EQ(parse_inp("\xEF\xBB\xBF" + std::string(kSmall), "bom.inp").name, "small lens");
   const std::string utf8 = replace(kSmall, "small lens", "V\u00E9hicule \u2013 \u00B0");
   EXPECT_EQ(parse_inp(utf8, "utf8.inp").name, "V\u00E9hicule \u2013 \u00B0");
+}
+
+// "12,4 0,0 0,0" is six values to Fortran; the pivot became (12, 4, 0), outside the hull, with
+// no word said (issue 18). Numbers left before a comment are refused, words after are not.
+TEST(InpReader, ADecimalCommaIsRefusedOnTheLineThatHasIt) {
+  const tl::InputError pivot = error_of(replace(kSmall, "2.0 0.0 0.0\n4 0", "2,0 0,0 0,0\n4 0"));
+  EXPECT_EQ(pivot.line(), 5);
+  EXPECT_EQ(pivot.field(), "CX CY CZ");
+  EXPECT_THAT(pivot.what(), ::testing::HasSubstr("3 more number(s)"));
+  EXPECT_THAT(pivot.what(), ::testing::HasSubstr("decimal comma"));
+  // A comma inside a line's values shifts them: here NPITCH reads 94, refused on the same line.
+  const tl::InputError rho = error_of(replace(kSmall, "3.0 1.94 1 5.0", "3.0 1,94 1 5.0"));
+  EXPECT_EQ(rho.line(), 2);
+  const tl::InputError vel = error_of(replace(kSmall, "2.0 0.0 0.0\n2.0", "2.0 0.0 0.0 99.0\n2.0"));
+  EXPECT_EQ(vel.line(), 4);
+  EXPECT_EQ(vel.field(), "VX VY VZ");
+  EXPECT_NO_THROW(parse_inp(replace(kSmall, "2.0 0.0 0.0\n4 0", "2.0 0.0 0.0  pivot 2 ft aft\n4 0"),
+                            "commented.inp"));
+}
+
+TEST(InpReader, APivotOffThePlaneOfSymmetryOrOutsideTheHullIsRefused) {
+  const tl::InputError off = error_of(replace(kSmall, "2.0 0.0 0.0\n4 0", "2.0 0.5 0.0\n4 0"));
+  EXPECT_EQ(off.field(), "pivot");
+  EXPECT_EQ(off.line(), 5);
+  EXPECT_THAT(off.what(), ::testing::HasSubstr("plane of symmetry"));
+  const tl::InputError aft = error_of(replace(kSmall, "2.0 0.0 0.0\n4 0", "4.5 0.0 0.0\n4 0"));
+  EXPECT_THAT(aft.what(), ::testing::HasSubstr("outside the hull, which runs from x = 0 to 4 ft"));
+  const tl::InputError above = error_of(replace(kSmall, "2.0 0.0 0.0\n4 0", "2.0 0.0 1.5\n4 0"));
+  EXPECT_THAT(above.what(), ::testing::HasSubstr("radius at most 1 ft"));
+  // Off the axis but inside the hull (a balance below the axis) is a real rig.
+  EXPECT_NO_THROW(parse_inp(replace(kSmall, "2.0 0.0 0.0\n4 0", "2.0 0.0 -0.5\n4 0"), "low.inp"));
 }

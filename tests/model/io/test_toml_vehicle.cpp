@@ -1,4 +1,5 @@
 // The TOML vehicle file: the shipped examples, the schema, and errors with key and line.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -201,4 +202,14 @@ TEST(TomlVehicle, SyntaxErrorsEmptyAndBinary) {
   EXPECT_NE(std::string(error_of(std::string("[vehicle]\0\x01", 11)).what()).find("binary"),
             std::string::npos);
   EXPECT_EQ(error_of("[panels]\naround = 8\nalong = 8\n").field(), "[vehicle]");
+}
+
+// The same rule as for a .inp (model/geometry/vehicle.cpp owns it): the dynamometer holds the
+// model inside its hull, in its plane of symmetry.
+TEST(TomlVehicle, APivotOutsideTheHullIsRefused) {
+  const auto aft = error_of(replace(kSphere, "pivot = [2.0, 0.0, 0.0]", "pivot = [5.0, 0.0, 0.0]"));
+  EXPECT_EQ(aft.field(), "pivot");
+  EXPECT_THAT(aft.what(), ::testing::HasSubstr("outside the hull, which runs from x = 0 to 4 in"));
+  const auto side = error_of(replace(kSphere, "pivot = [2.0, 0.0, 0.0]", "pivot = [2.0, 1.0, 0.0]"));
+  EXPECT_THAT(side.what(), ::testing::HasSubstr("plane of symmetry"));
 }
