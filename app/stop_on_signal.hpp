@@ -1,9 +1,10 @@
-// Ctrl-C (SIGINT) and SIGTERM as a stop request, for the commands that can stop cleanly (record,
-// acquire): the one mechanism they share.
+// Ctrl-C (SIGINT), SIGTERM, a closed terminal (SIGHUP) and a closed pipe (SIGPIPE) as a stop
+// request, for the commands that can stop cleanly (record, acquire): the one mechanism they share.
 #pragma once
 
 #include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <stop_token>
@@ -12,8 +13,11 @@
 
 namespace tl::app {
 
-// Blocks SIGINT and SIGTERM in every thread and waits for them on one thread of its own, so
-// that no handler runs in the middle of a database write or a device call. The first signal
+// Blocks SIGINT, SIGTERM and SIGHUP in every thread and waits for them on one thread of its own,
+// so that no handler runs in the middle of a database write or a device call. SIGPIPE is sent
+// to the thread that wrote, so it cannot wait there: its handler turns the first one into a
+// SIGHUP for the waiter, and later ones are ignored (the writes fail with EPIPE instead of
+// killing the recorder in the middle of a day, as `record … | head` used to). The first signal
 // prints `notice` (if any) and requests a stop, which the command honours where it can (the
 // point in progress is discarded, everything stored stays); a second one ends the program at
 // once with status 130 — SQLite's journal keeps the database whole even then.
@@ -29,6 +33,7 @@ class StopOnSignal {
     sigemptyset(&set_);
     sigaddset(&set_, SIGINT);
     sigaddset(&set_, SIGTERM);
+    sigaddset(&set_, SIGHUP);   // the ssh session or terminal closed
     sigaddset(&set_, SIGUSR1);  // how the destructor wakes the waiter
     pthread_sigmask(SIG_BLOCK, &set_, nullptr);
     // A signal that is ignored is discarded even while blocked (a background job of a script
@@ -38,6 +43,17 @@ class StopOnSignal {
     sigemptyset(&pending.sa_mask);
     sigaction(SIGINT, &pending, &old_int_);
     sigaction(SIGTERM, &pending, &old_term_);
+    sigaction(SIGHUP, &pending, &old_hup_);
+    struct sigaction pipe {};
+    pipe.sa_handler = [](int) {
+      static volatile sig_atomic_t seen = 0;  // kill() is async-signal-safe; one stop is enough
+      if (!seen) {
+        seen = 1;
+        kill(getpid(), SIGHUP);
+      }
+    };
+    sigemptyset(&pipe.sa_mask);
+    sigaction(SIGPIPE, &pipe, &old_pipe_);
     waiter_ = std::thread([this] {
       for (int n = 0;; ++n) {
         int sig = 0;
@@ -54,6 +70,8 @@ class StopOnSignal {
     waiter_.join();
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGHUP, &old_hup_, nullptr);
+    sigaction(SIGPIPE, &old_pipe_, nullptr);
     pthread_sigmask(SIG_UNBLOCK, &set_, nullptr);
   }
   StopOnSignal(const StopOnSignal&) = delete;
@@ -66,6 +84,8 @@ class StopOnSignal {
   sigset_t set_;
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_hup_ {};
+  struct sigaction old_pipe_ {};
   std::stop_source source_;
   std::thread waiter_;
 };
