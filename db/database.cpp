@@ -3,8 +3,11 @@
 
 #include <SQLiteCpp/Statement.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -44,6 +47,51 @@ bool has_sqlite_header(const fs::path& path) {
 
 namespace {
 
+// "file:" URI of a path, with the characters a URI gives meaning to escaped (RFC 3986).
+std::string file_uri(const fs::path& path) {
+  std::string uri = "file:";
+  for (unsigned char c : fs::absolute(path).string()) {
+    if (std::isalnum(c) || std::strchr("/-._~", c)) {
+      uri += static_cast<char>(c);
+    } else {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", c);
+      uri += hex;
+    }
+  }
+  return uri;
+}
+
+// Whether this process may write the notebook where it lies: the file (with a write bit at all,
+// so root too leaves an archived 0444 file alone), its folder, and the file system.
+bool may_write_in_place(const fs::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || (st.st_mode & 0222) == 0) return false;
+  if (::access(path.c_str(), W_OK) != 0) return false;
+  const fs::path folder = fs::absolute(path).parent_path();
+  if (::access(folder.c_str(), W_OK) != 0) return false;
+  struct statvfs fsinfo {};
+  return ::statvfs(folder.c_str(), &fsinfo) != 0 || (fsinfo.f_flag & ST_RDONLY) == 0;
+}
+
+// How a connection that never writes opens the file. Where this process may write, plainly (it
+// creates the WAL index, -shm, as every connection does). Where it may not — a read-only share,
+// an archived 0444 notebook — SQLite would fail ("attempt to write a readonly database") or
+// leave a -shm and -wal behind that block the owner's next recorder; with no -wal beside the
+// file no writer is at work, so it is opened immutable and nothing is created. With a -wal
+// there (a writer, or one that died), the plain read-only open reads it through its -shm.
+struct ReadOnlyTarget {
+  std::string name;
+  int flags = SQLite::OPEN_READONLY;
+};
+
+ReadOnlyTarget read_only_target(const fs::path& path) {
+  if (may_write_in_place(path)) return {path.string(), SQLite::OPEN_READONLY};
+  std::error_code ec;
+  if (fs::exists(fs::path(path.string() + "-wal"), ec)) return {path.string(), SQLite::OPEN_READONLY};
+  return {file_uri(path) + "?immutable=1", SQLite::OPEN_READONLY | SQLite::OPEN_URI};
+}
+
 // Looks at an existing file without writing to it and returns its schema version, or refuses
 // it. The SQLite header is checked by hand first, so a file that is not SQLite at all is never
 // handed to SQLite.
@@ -60,7 +108,8 @@ int inspect_existing(const fs::path& path, int busy_timeout_ms) {
   try {
     // The probe waits for a writer as long as the connection after it will: a recorder that
     // closes a large WAL holds its lock for a moment, and a reader must not fail for that.
-    SQLite::Database probe(path.string(), SQLite::OPEN_READONLY, busy_timeout_ms);
+    const ReadOnlyTarget target = read_only_target(path);
+    SQLite::Database probe(target.name, target.flags, busy_timeout_ms);
     const auto app_id = probe.execAndGet("PRAGMA application_id").getInt64();
     if (app_id != kApplicationId)
       refuse(path,
@@ -90,6 +139,12 @@ int inspect_existing(const fs::path& path, int busy_timeout_ms) {
       refuse(path, "is busy: another process has held it locked for more than " +
                        short_number(busy_timeout_ms / 1000.0) +
                        " s (a recorder finishing a checkpoint?); try again in a moment");
+    if (code == SQLITE_READONLY || code == SQLITE_CANTOPEN)
+      refuse(path, std::string("cannot be read here (") + e.what() +
+                       "): it lies where this user cannot write, beside a write-ahead log (" +
+                       path.filename().string() +
+                       "-wal) that SQLite must index to read it; open it once as its owner, or "
+                       "copy the file and its -wal to a folder you can write");
     refuse(path, std::string("cannot be read as a TunnelLab database (") + e.what() + ")");
   } catch (const std::exception& e) {
     refuse(path, std::string("cannot be read as a TunnelLab database (") + e.what() + ")");
@@ -150,7 +205,8 @@ Database::Database(fs::path path, OpenOptions options) : path_(std::move(path)),
   try {
     if (options_.mode == OpenMode::ReadOnly) {
       // An older schema is opened as it is (for `db check`); the Reader refuses it.
-      sql_ = std::make_unique<SQLite::Database>(path_.string(), SQLite::OPEN_READONLY,
+      const ReadOnlyTarget target = read_only_target(path_);
+      sql_ = std::make_unique<SQLite::Database>(target.name, target.flags,
                                                 options_.busy_timeout_ms);
       return;
     }
