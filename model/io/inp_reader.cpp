@@ -14,6 +14,7 @@
 #include "model/io/list_directed.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "common/read_file.hpp"
+#include "common/text_encoding.hpp"
 
 namespace tl::model {
 namespace {
@@ -98,17 +99,28 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
     throw InputError(file, 0, "", "is a binary file (it holds NUL bytes), not a text vehicle file");
   }
 
+  text = without_bom(text);
   ListDirectedReader rd(text, file);
   auto fail = [&](int line, const std::string& field, const std::string& what) {
     throw InputError(file, line, field, what);
+  };
+  // Fortran ignores the rest of a record's last line; numbers there (before any comment) are
+  // values the file meant to give, most often a decimal comma ("12,4" reads as 12 and 4).
+  auto end_record = [&](const char* fields) {
+    if (const int extra = rd.numbers_left_on_line(); extra > 0)
+      fail(rd.line(), fields,
+           "the line holds " + std::to_string(extra) + " more number(s) than " + fields +
+               ": is a decimal comma in it? Fortran reads ',' as a separator between values "
+               "(write 12.4, not 12,4)");
+    rd.next_record();
   };
   const double u = *unit;
   Vehicle v;
   v.source = file;
   v.length_unit = units.length_unit;
   v.unit_to_m = u;
-  v.name = trim(rd.read_line());
-  if (v.name.empty()) v.name = std::filesystem::path(file).stem().string();
+  v.name = as_utf8(trim(rd.read_line()));
+  if (v.name.empty()) v.name = as_utf8(std::filesystem::path(file).stem().string());
 
   // READ KN, NT, NX, KODE, H, RHO, NPITCH, PITCH
   rd.next_record();
@@ -165,7 +177,7 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
   v.density = rho * density_factor;
 
   // READ ICODE, ECCENTRICITY
-  rd.next_record();
+  end_record("KN NT NX KODE H RHO NPITCH PITCH");
   const int icode = rd.read_int("ICODE");
   if (icode != 0 && icode != 1) {
     fail(rd.line(), "ICODE",
@@ -188,7 +200,7 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
   }
 
   // READ VX, VY, VZ and CX, CY, CZ
-  rd.next_record();
+  end_record("ICODE ECCENTRICITY");
   Eigen::Vector3d vel;
   vel.x() = rd.read_real("VX");
   vel.y() = rd.read_real("VY");
@@ -208,13 +220,14 @@ Vehicle parse_inp(std::string_view text, const std::string& file, const InpUnits
          "the wall, got VZ = " +
              short_number(vel.z()));
   }
-  rd.next_record();
+  end_record("VX VY VZ");
   v.pivot.x() = rd.read_real("CX") * u;
   v.pivot.y() = rd.read_real("CY") * u;
   v.pivot.z() = rd.read_real("CZ") * u;
+  v.pivot_line = rd.line();
 
   // READ NCL, NCR, (X(J), J=1,KN), (R(J), J=1,KN), ESL, ESR
-  rd.next_record();
+  end_record("CX CY CZ");
   int ends[2];
   const char* end_names[2] = {"NCL", "NCR"};
   for (int e = 0; e < 2; ++e) {
