@@ -1,5 +1,12 @@
 # model/ suites, one per sub-folder. The default BIEM suite keeps to meshes of <= ~900 panels;
 # the convergence studies are the separate heavy executable.
+# The independent references (exact series, closed forms, the method of fundamental solutions)
+# that the panel code and its error estimate are judged against: test-only, no tl_model code.
+add_library(tl_model_reference STATIC
+  reference/quadrature.cpp reference/lamb.cpp reference/sphere_wall.cpp reference/mfs_spheroid.cpp)
+target_link_libraries(tl_model_reference PUBLIC Eigen3::Eigen)
+target_include_directories(tl_model_reference PUBLIC ${PROJECT_SOURCE_DIR})
+
 tl_add_test(test_model_geometry
   SOURCES geometry/test_spline.cpp geometry/test_panel_frame.cpp geometry/test_panel_count.cpp
           geometry/test_section_angles.cpp geometry/test_mesh_convergence.cpp
@@ -11,11 +18,15 @@ tl_add_test(test_model_io
 tl_add_test(test_model_biem
   SOURCES biem/test_influence.cpp biem/test_sphere.cpp biem/test_spheroid.cpp biem/test_wall.cpp
           biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp
-  LIBS tl_model tl_test_support)
-tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp LIBS tl_model tl_test_support)
-tl_add_test(test_model_biem_heavy SOURCES biem/test_biem_convergence_heavy.cpp LIBS tl_model
+  LIBS tl_model tl_model_reference tl_test_support)
+tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp LIBS tl_model tl_model_reference tl_test_support)
+tl_add_test(test_model_biem_heavy SOURCES biem/test_biem_convergence_heavy.cpp LIBS tl_model tl_model_reference
   LABELS heavy)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_subdirectory(io/fuzz)
 endif()
+
+tl_add_test(test_model_reference SOURCES reference/test_references.cpp LIBS tl_model_reference)
+tl_add_test(test_model_reference_heavy SOURCES reference/test_references_heavy.cpp
+  LIBS tl_model_reference LABELS heavy)

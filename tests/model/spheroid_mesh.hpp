@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/geometry/mesh.hpp"
+#include "tests/model/reference/lamb.hpp"
 
 namespace tl::model::testing {
 
@@ -67,24 +68,9 @@ inline Mesh sphere_mesh(double radius, int nt, int nx,
                        Eigen::Vector3d::Zero(), wall_height);
 }
 
-// Lamb's coefficients of a prolate spheroid, semi-axes a > b (Lamb, Hydrodynamics §373;
-// Newman, Marine Hydrodynamics §4.13): with e = sqrt(1 − b²/a²),
-//   α0 = 2(1 − e²)/e³ (½ ln((1 + e)/(1 − e)) − e),  β0 = 1/e² − (1 − e²)/(2e³) ln((1 + e)/(1 − e)),
-//   k1 = α0/(2 − α0) (axial), k2 = β0/(2 − β0) (transverse),
-//   k' = e⁴(β0 − α0) / ((2 − e²)(2e² − (2 − e²)(β0 − α0))) (rotation about a minor axis).
-struct Lamb {
-  double k1, k2, k_rot;
-};
-inline Lamb lamb_coefficients(double a, double b) {
-  const double e = std::sqrt(1.0 - (b * b) / (a * a));
-  const double log_term = std::log((1.0 + e) / (1.0 - e));
-  const double alpha0 = 2.0 * (1.0 - e * e) / (e * e * e) * (0.5 * log_term - e);
-  const double beta0 = 1.0 / (e * e) - (1.0 - e * e) / (2.0 * e * e * e) * log_term;
-  const double e2 = e * e;
-  const double k_rot =
-      e2 * e2 * (beta0 - alpha0) / ((2.0 - e2) * (2.0 * e2 - (2.0 - e2) * (beta0 - alpha0)));
-  return {alpha0 / (2.0 - alpha0), beta0 / (2.0 - beta0), k_rot};
-}
+// Lamb's coefficients: the reference library owns them (tests/model/reference/lamb.hpp).
+using reference::Lamb;
+using reference::lamb_coefficients;
 
 // Max over panels of | |V| − (1 + k1) U sqrt(1 − n_x²) | / U, at the surface point reached by
 // scaling the centroid onto the ellipsoid, with that point's exact normal.
