@@ -2,6 +2,7 @@
 # geometry/ needs only common; io/ reads and writes geometry/; biem/ solves on a geometry/ mesh;
 # prediction/ runs biem/ for a vehicle at a gap and pitch.
 add_library(tl_model STATIC
+  geometry/true_surface.cpp
   geometry/flat_panel.cpp
   geometry/mesh.cpp
   geometry/mesh_summary.cpp

@@ -16,7 +16,7 @@ Eigen::MatrixXd generalized_normals(const Mesh& mesh) {
 Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& normals,
                    const Eigen::MatrixXd& mode_potentials, double density) {
   Eigen::VectorXd area(mesh.size());
-  for (int i = 0; i < mesh.size(); ++i) area(i) = mesh.panel(i).area;
+  for (int i = 0; i < mesh.size(); ++i) area(i) = mesh.panel(i).surface_area;
   // −ρ ∬ φ_i n_j dS: the kinetic energy of the fluid, −½ρ ∬ φ ∂φ/∂n dS with n into the fluid.
   const Matrix6 m = -density * mode_potentials.transpose() * area.asDiagonal() * normals;
   return 0.5 * (m + m.transpose());

@@ -25,6 +25,7 @@ Panel make_panel(const std::array<Eigen::Vector3d, 4>& c) {
   // The projected quadrilateral has the same diagonals (they are perpendicular to n), so its
   // area is half their cross product.
   p.area = 0.5 * cross.norm();
+  p.surface_area = p.area;
 
   const auto q = projected_corners(p);
   // Centroid of the flat polygon: area-weighted centroids of the triangles (q0 q1 q2), (q0 q2 q3),

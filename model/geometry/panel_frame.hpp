@@ -17,6 +17,9 @@ struct Panel {
   Eigen::Vector3d t1;                      // unit, in the panel plane, along corner 0 -> 2
   Eigen::Vector3d t2;                      // normal x t1
   double area = 0.0;                       // of the projected (flat) panel
+  // The area of the true surface the panel stands for, which the loads and the added mass
+  // integrate over: the flat area unless the mesher knows better (panelizer.cpp).
+  double surface_area = 0.0;
   bool triangle = false;                   // two corners coincide
 };
 

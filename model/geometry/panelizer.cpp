@@ -11,6 +11,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "model/geometry/true_surface.hpp"
 #include "model/geometry/panel_frame.hpp"
 #include "model/geometry/placement.hpp"
 
@@ -163,18 +164,25 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   const Eigen::Matrix3d rot = pitch_rotation(vehicle.placement.pitch);
   const Eigen::Vector3d& pivot = vehicle.pivot;
 
-  // Corner grid, already pitched: ring k (station xs[k]), angle l. The end stations are poles.
-  std::vector<Eigen::Vector3d> grid((nx + 1) * (nt + 1));
-  auto at = [&](int k, int l) -> Eigen::Vector3d& { return grid[k * (nt + 1) + l]; };
+  // Corner grid in the body frame: ring k (station xs[k]), angle l; the end stations are poles.
+  // The corners start on the true surface and are then moved out so that the panels' centroids
+  // lie on it (true_surface.hpp: the cure for the panels' sagitta, docs/biem.md).
+  CornerGrid body{nt, nx, std::vector<Eigen::Vector3d>((nx + 1) * (nt + 1))};
   for (int k = 0; k <= nx; ++k) {
     const double a = (k == 0 || k == nx) ? 0.0 : profile.semi_axis_z(xs[k]);
     const double b = a / profile.axis_ratio();
     for (int l = 0; l <= nt; ++l) {
       const int ll = l == nt ? 0 : l;  // the seam shares its corners exactly
-      const Eigen::Vector3d p(xs[k], b * std::sin(phi[ll]), a * std::cos(phi[ll]));
-      at(k, l) = pivot + rot * (p - pivot);
+      body.at(k, l) = Eigen::Vector3d(xs[k], b * std::sin(phi[ll]), a * std::cos(phi[ll]));
     }
   }
+  const CornerGrid on_surface = body;
+  offset_to_collocate_on_surface(profile, body);
+  // Pitched about the pivot: the same body-frame mesh at every gap and pitch.
+  std::vector<Eigen::Vector3d> grid((nx + 1) * (nt + 1));
+  auto at = [&](int k, int l) -> Eigen::Vector3d& { return grid[k * (nt + 1) + l]; };
+  for (int k = 0; k <= nx; ++k)
+    for (int l = 0; l <= nt; ++l) at(k, l) = pivot + rot * (body.at(k, l) - pivot);
   // Corner order (k,l) (k+1,l) (k+1,l+1) (k,l+1): with phi growing from +z towards +y,
   // (c2 - c0) x (c3 - c1) ~ 2 dx dphi (e_x x e_phi) = outward. At the bow corners 0 and 3
   // coincide, at the stern corners 1 and 2: the pole panels are triangles.
@@ -182,7 +190,11 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   panels.reserve(static_cast<std::size_t>(nt) * nx);
   for (int k = 0; k < nx; ++k) {
     for (int l = 0; l < nt; ++l) {
-      panels.push_back(make_panel({at(k, l), at(k + 1, l), at(k + 1, l + 1), at(k, l + 1)}));
+      Panel p = make_panel({at(k, l), at(k + 1, l), at(k + 1, l + 1), at(k, l + 1)});
+      p.surface_area = surface_patch_area(profile, {on_surface.at(k, l), on_surface.at(k + 1, l),
+                                                    on_surface.at(k + 1, l + 1),
+                                                    on_surface.at(k, l + 1)});
+      panels.push_back(p);
     }
   }
   return Mesh(nt, nx, std::move(panels), pivot, wall_height);

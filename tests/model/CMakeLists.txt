@@ -30,3 +30,5 @@ endif()
 tl_add_test(test_model_reference SOURCES reference/test_references.cpp LIBS tl_model_reference)
 tl_add_test(test_model_reference_heavy SOURCES reference/test_references_heavy.cpp
   LIBS tl_model_reference LABELS heavy)
+tl_add_test(test_model_accuracy_heavy SOURCES biem/test_accuracy_diagnosis_heavy.cpp
+  LIBS tl_model tl_model_reference LABELS heavy)

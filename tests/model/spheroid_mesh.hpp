@@ -46,6 +46,7 @@ inline Mesh spheroid_mesh(double a, double b, int nt, int nx,
       const Vector3d cross = d1.cross(d2);
       p.normal = cross.normalized();
       p.area = 0.5 * cross.norm();
+      p.surface_area = p.area;  // the flat panel stands for itself (corners on the surface)
       const Vector3d mean = 0.25 * (p.corners[0] + p.corners[1] + p.corners[2] + p.corners[3]);
       std::array<Vector3d, 4> q;
       for (int c = 0; c < 4; ++c)

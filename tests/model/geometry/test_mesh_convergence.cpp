@@ -26,9 +26,11 @@ double prolate_area(double a, double b) {  // a semi-length, b radius, a > b
 
 TEST(Panelizer, ElongatedEllipticSectionsHoldThePolygonsVolume) {
   // The reviewer's cases (L = 10 m, D = 1 m): before, 0.5/4 was a flat plate (volume 0), 5/8
-  // held 0.36 of the outline, 10/8 crossed itself and 0.1/24 went round 1.6 times. Now the
-  // panel volume is the section polygon's share of the outline, less the along-body deficit
-  // of 40 cosine-spaced rings (0.15 % measured; 0.5 % allowed).
+  // held 0.36 of the outline, 10/8 crossed itself and 0.1/24 went round 1.6 times. The corners
+  // start on the equal-chord polygon and are moved out until the panel centroids lie on the
+  // surface (collocation_offset.hpp), so the panels now straddle it: the volume error is of
+  // the other sign and no larger than the inscribed polygon's deficit (for a circle it is half
+  // of it: tan(π/n)/(π/n) − 1 against 1 − sin(2π/n)/(2π/n)), plus the along-body part (0.5 %).
   struct Case {
     double ratio;
     int nt;
@@ -39,8 +41,8 @@ TEST(Panelizer, ElongatedEllipticSectionsHoldThePolygonsVolume) {
     v.axis_ratio = c.ratio;
     const MeshSummary s = summary_of(v);
     const double polygon = area_ratio(c.ratio, section_angles(c.ratio, c.nt));
-    EXPECT_NEAR(s.volume / s.exact_volume / polygon, 1.0, 5e-3) << c.ratio << " " << c.nt;
-    EXPECT_LT(s.volume, s.exact_volume);
+    EXPECT_GT(s.volume, s.exact_volume) << c.ratio << " " << c.nt;
+    EXPECT_LT(s.volume / s.exact_volume - 1.0, 1.0 - polygon + 5e-3) << c.ratio << " " << c.nt;
   }
   // The thesis's own file with ICODE 1, ECCENTRICITY 0.2, NT 12 (was 0.73 of the outline).
   Vehicle csdl = read_inp(TL_SOURCE_DIR "/examples/csdl666.inp", {"m", "kg/m3"});
@@ -51,11 +53,12 @@ TEST(Panelizer, ElongatedEllipticSectionsHoldThePolygonsVolume) {
   const MeshSummary s = summarize(csdl, profile, panelize(csdl, profile));
   const double polygon = area_ratio(0.2, section_angles(0.2, 12));
   EXPECT_NEAR(polygon, 0.9332, 1e-4);
-  EXPECT_NEAR(s.volume / s.exact_volume / polygon, 1.0, 5e-3);
+  EXPECT_GT(s.volume, s.exact_volume);
+  EXPECT_LT(s.volume / s.exact_volume - 1.0, 1.0 - polygon + 5e-3);
 }
 
 TEST(Panelizer, SphereAreaAndVolumeConvergeAtSecondOrder) {
-  // Flat panels inscribed in a smooth surface err by O(h^2) in area and volume. The fitted
+  // Flat panels on (or straddling) a smooth surface err by O(h^2) in area and volume. The fitted
   // log-log slope over N = 8..64 must be -2 within 0.2 (a first-order or broken mesh gives -1
   // or no convergence at all).
   const double R = 0.5;
@@ -68,11 +71,18 @@ TEST(Panelizer, SphereAreaAndVolumeConvergeAtSecondOrder) {
   }
   EXPECT_NEAR(loglog_slope(n, ea), -2.0, 0.2);
   EXPECT_NEAR(loglog_slope(n, ev), -2.0, 0.2);
-  // At 64 x 64 the deficit is that of inscribing in both directions: the 64-gon section holds
-  // 1 - sin(2 pi/64) 64/(2 pi) = 1.6e-3 less, and the equal-angle meridian about as much.
-  const double gon = 1 - std::sin(2 * kPi / 64) * 64 / (2 * kPi);
+  // At 64 x 64, with the centroids on the sphere, the excess is that of the polygons whose edge
+  // midpoints are on the circle, tan(π/64)/(π/64) − 1 = 8.0e-4 in each direction (the inscribed
+  // mesh was short by 1.6e-3 in each); measured 1.1e-3 in all.
+  const double gon = std::tan(kPi / 64) / (kPi / 64) - 1.0;
   EXPECT_LT(ev.back() / (4.0 / 3.0 * kPi * R * R * R), 2 * gon);
   EXPECT_GT(ev.back() / (4.0 / 3.0 * kPi * R * R * R), gon);
+  // The area the loads integrate over (Panel::surface_area, the true patches) is the sphere's
+  // twenty times closer than the flat panels' total: measured −2.2e-4 at 32 x 32 against +4.4e-3.
+  double surface = 0.0;
+  const Mesh fine = panelize(spheroid(1.0, 1.0, 32, 32));
+  for (const Panel& p : fine.panels()) surface += p.surface_area;
+  EXPECT_NEAR(surface / (4 * kPi * R * R), 1.0, 4e-4);
 }
 
 TEST(Panelizer, SpheroidsConvergeAtSecondOrderToTheirExactAreaAndVolume) {
@@ -84,7 +94,7 @@ TEST(Panelizer, SpheroidsConvergeAtSecondOrderToTheirExactAreaAndVolume) {
       n.push_back(N);
       ea.push_back(std::abs(s.area - prolate_area(a, b)));
       ev.push_back(std::abs(s.volume - 4.0 / 3.0 * kPi * a * b * b));
-      EXPECT_LT(s.volume, 4.0 / 3.0 * kPi * a * b * b);  // inscribed: always a little less
+      EXPECT_GT(s.volume, 4.0 / 3.0 * kPi * a * b * b);  // straddling: always a little more
     }
     EXPECT_NEAR(loglog_slope(n, ea), -2.0, 0.2) << "L/D " << ld;
     EXPECT_NEAR(loglog_slope(n, ev), -2.0, 0.2) << "L/D " << ld;
@@ -107,7 +117,7 @@ TEST(Panelizer, CappedCylinderConvergesToItsExactAreaAndVolume) {
   EXPECT_NEAR(loglog_slope(n, ev), -2.0, 0.2);
 }
 
-TEST(Panelizer, CsdlVolumeConvergesToItsSplineAndHolds15GonDeficitAtNT15) {
+TEST(Panelizer, CsdlVolumeConvergesToItsSplineAndHolds15GonExcessAtNT15) {
   const Vehicle base = read_inp(TL_SOURCE_DIR "/examples/csdl666.inp", {"m", "kg/m3"});
   const Profile profile(base);
   const double spline_volume = profile.volume();
@@ -117,11 +127,11 @@ TEST(Panelizer, CsdlVolumeConvergesToItsSplineAndHolds15GonDeficitAtNT15) {
   const Mesh mesh = panelize(v, profile);
   ASSERT_EQ(mesh.size(), 900);
   const MeshSummary s = summarize(v, profile, mesh);
-  // A regular 15-gon inscribed in a circle holds sin(2 pi/15) 15/(2 pi) of its area; the 60
-  // cosine-spaced stations add an along-body deficit of about 0.07 % (measured by refining NX
-  // alone below), hence the 0.2 % band.
-  const double gon = std::sin(2 * kPi / 15) * 15 / (2 * kPi);
-  EXPECT_NEAR(gon, 0.971, 5e-4);
+  // A regular 15-gon whose edge midpoints are on the circle (the panels' centroids are on the
+  // surface) holds tan(π/15)/(π/15) of its area; the 60 cosine-spaced stations add an
+  // along-body part of about 0.1 % (measured by refining NX alone below), hence the 0.2 % band.
+  const double gon = std::tan(kPi / 15) / (kPi / 15);
+  EXPECT_NEAR(gon, 1.0149, 5e-4);
   EXPECT_NEAR(s.volume / spline_volume, gon, 2e-3);
   v.nx = 600;
   EXPECT_NEAR(summary_of(v).volume / spline_volume, gon, 2e-4);  // NX -> many: the 15-gon alone

@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "model/geometry/mesh_summary.hpp"
+#include "model/geometry/true_surface.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/io/inp_reader.hpp"
 #include "tests/model/geometry_test_util.hpp"
@@ -90,35 +91,29 @@ TEST(Panelizer, RingOrderStartsAtTheBowAndRunsAroundFromTheTop) {
   EXPECT_EQ(m.index(3, -1), m.index(3, 7));  // wraps around
 }
 
-TEST(Panelizer, EllipticSectionsHaveEqualSizePanelsAround) {
-  // A capped cylinder of elliptic section: on its parallel part each panel is a rectangle
-  // whose width is the section chord, so equal chords give equal areas to rounding.
+TEST(Panelizer, EllipticSectionsAreCutIntoEqualChordsAndCollocatedOnTheSurface) {
+  // The corners start on the equal-chord cut of each section (the thesis's ELLIPSE) and are then
+  // moved out by each panel's sagitta so that the centroids lie on the true surface
+  // (true_surface.hpp). So: equal chords on the true ellipse to rounding, and on the mesh
+  // every centroid on the surface to a small fraction of the sagitta.
   Vehicle v = capped_cylinder(8, 1, 24, 40);
   v.section = Section::elliptic;
   v.axis_ratio = 0.5;
-  const Mesh m = panelize(v);
-  int rings_checked = 0;
-  for (int k = 1; k + 1 < m.nx(); ++k) {
-    const auto& c0 = m.panel(m.index(k, 0)).corners;
-    if (c0[0].x() < 0.6 || c0[1].x() > 7.4) continue;  // parallel part only (caps are 0.5 long)
-    ++rings_checked;
-    double lo = 1e300, hi = 0;
-    for (int l = 0; l < m.nt(); ++l) {
-      lo = std::min(lo, m.panel(m.index(k, l)).area);
-      hi = std::max(hi, m.panel(m.index(k, l)).area);
-    }
-    EXPECT_LT((hi - lo) / hi, 1e-9) << "ring " << k;
+  const std::vector<double> phi = section_angles(0.5, 24);
+  auto at = [](double angle) { return Eigen::Vector2d(2.0 * std::sin(angle), std::cos(angle)); };
+  const double w0 = (at(phi[1]) - at(phi[0])).norm();
+  for (int l = 1; l < 24; ++l) EXPECT_NEAR((at(phi[l + 1]) - at(phi[l])).norm(), w0, 1e-9 * w0);
+  const Profile profile(v);
+  const Mesh m = panelize(v, profile);
+  double worst = 0.0, sagitta = 0.0;
+  for (const Panel& p : m.panels()) {
+    const double r = (p.corners[2] - p.corners[0]).norm();
+    worst = std::max(worst, std::abs(depth_below_surface(profile, p.centroid, p.normal, r)) / r);
+    sagitta = std::max(sagitta, std::abs(depth_below_surface(profile, p.corners[0], p.normal, r)) / r);
   }
-  EXPECT_GT(rings_checked, 10);
-  // Every ring (caps too): equal widths around.
-  for (int k = 1; k + 1 < m.nx(); ++k) {
-    const double w0 =
-        (m.panel(m.index(k, 0)).corners[3] - m.panel(m.index(k, 0)).corners[0]).norm();
-    for (int l = 1; l < m.nt(); ++l) {
-      const auto& c = m.panel(m.index(k, l)).corners;
-      EXPECT_NEAR((c[3] - c[0]).norm(), w0, 1e-9 * w0) << k << " " << l;
-    }
-  }
+  // Measured: 2e-5 of the diagonal against corner offsets up to 1e-2 of it.
+  EXPECT_LT(worst, 1e-3 * 10);
+  EXPECT_LT(worst, 0.05 * sagitta);
 }
 
 TEST(Panelizer, PositivePitchTurnsTheBowAwayFromTheWallAboutThePivot) {
@@ -128,9 +123,14 @@ TEST(Panelizer, PositivePitchTurnsTheBowAwayFromTheWallAboutThePivot) {
   const Mesh m = panelize(v);
   const Eigen::Vector3d bow = m.panel(m.index(0, 0)).corners[0];
   const Eigen::Vector3d stern = m.panel(m.index(v.nx - 1, 0)).corners[1];
-  EXPECT_NEAR(bow.z(), 3 * std::sin(10 * kPi / 180), 1e-12);  // up, away from the wall
-  EXPECT_NEAR(stern.z(), -3 * std::sin(10 * kPi / 180), 1e-12);
-  EXPECT_NEAR(bow.x(), 3 - 3 * std::cos(10 * kPi / 180), 1e-12);
+  // The poles sit on the pitched axis, moved out along it by the collocation offset (a few
+  // thousandths of the half length at 12 around: true_surface.hpp).
+  const double bow_reach = (bow - v.pivot).norm(), stern_reach = (stern - v.pivot).norm();
+  EXPECT_GT(bow_reach, 3.0);
+  EXPECT_LT(bow_reach, 3.0 * 1.01);
+  EXPECT_NEAR(bow.z(), bow_reach * std::sin(10 * kPi / 180), 1e-12);  // up, away from the wall
+  EXPECT_NEAR(stern.z(), -stern_reach * std::sin(10 * kPi / 180), 1e-12);
+  EXPECT_NEAR(bow.x(), 3 - bow_reach * std::cos(10 * kPi / 180), 1e-12);
   EXPECT_EQ(m.pivot(), v.pivot);
   // A rigid rotation keeps area and volume.
   const MeshSummary s = summary_of(v);
@@ -153,13 +153,17 @@ TEST(Panelizer, SmallestGapOfAPitchedSpheroidIsTheExactSupportDistance) {
   ASSERT_TRUE(s.min_gap);
   EXPECT_NEAR(*s.min_gap, 1.0 - depth, 1e-9);  // golden-section refinement: ~1e-12 in x
   EXPECT_NEAR(*s.gap_over_d, (1.0 - depth) / 1.0, 1e-9);
-  // The surface reaches lower than (or as low as) any panel corner.
-  double corner_gap = 1e300;
+  // The collocation points lie on the surface, so none is lower than its lowest point; the
+  // corners are moved out by the panels' sagitta, ~(κh)²/8 κ⁻¹ ≈ 5e-3 here, and may reach
+  // below it by as much, never more than 1 % of D.
+  double corner_gap = 1e300, centroid_gap = 1e300;
   for (const Panel& p : m.panels()) {
     for (const auto& c : p.corners) corner_gap = std::min(corner_gap, c.z() + 1.0);
+    centroid_gap = std::min(centroid_gap, p.centroid.z() + 1.0);
   }
-  EXPECT_GE(corner_gap, *s.min_gap - 1e-12);
-  EXPECT_LT(corner_gap - *s.min_gap, 0.01);  // and the panels follow it closely
+  EXPECT_GE(centroid_gap, *s.min_gap - 1e-9);
+  EXPECT_LT(centroid_gap - *s.min_gap, 0.01);  // and the panels follow it closely
+  EXPECT_GT(corner_gap, *s.min_gap - 0.01);
 
   // Placed by gap/D instead: h follows so that the smallest gap is exactly G D.
   v.placement.wall_height.reset();

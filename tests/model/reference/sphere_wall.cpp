@@ -143,6 +143,10 @@ SphereNearWall::SphereNearWall(double gap_over_d, int order) {
   normal_ = heave / half_volume;
 }
 
+double SphereNearWall::potential(const Vector3d& p) const {
+  return series(1, stream_, p, h_).first;
+}
+
 Vector3d SphereNearWall::velocity(const Vector3d& p) const {
   return Vector3d::UnitX() + series(1, stream_, p, h_).second;
 }

@@ -42,6 +42,7 @@ class SphereNearWall {
 
   // The total velocity of the stream problem (U = 1, a = 1, centre at the origin, wall z = −h).
   Eigen::Vector3d velocity(const Eigen::Vector3d& p) const;
+  double potential(const Eigen::Vector3d& p) const;  // its perturbation potential φ
   double height() const { return h_; }  // h/a
 
  private:

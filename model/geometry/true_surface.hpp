@@ -1,0 +1,51 @@
+// The panels against the true surface: corners moved so the centroids lie on it, and the
+// area of the surface each panel stands for.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "model/geometry/profile.hpp"
+
+namespace tl::model {
+
+// The corner grid of a body of revolution (or of elliptic sections) in the unpitched body frame:
+// corner(k, l), k = 0..nx (stations, poles at both ends), l = 0..nt (l = nt repeats l = 0).
+struct CornerGrid {
+  int nt = 0, nx = 0;
+  std::vector<Eigen::Vector3d> corner;  // (nx + 1) * (nt + 1), ring by ring
+  Eigen::Vector3d& at(int k, int l) { return corner[static_cast<std::size_t>(k * (nt + 1) + l)]; }
+  const Eigen::Vector3d& at(int k, int l) const {
+    return corner[static_cast<std::size_t>(k * (nt + 1) + l)];
+  }
+};
+
+// Flat panels with their corners on a convex surface lie inside it: each panel's centroid, where
+// the BIEM collocates and integrates, is a sagitta ≈ (κ₁h₁² + κ₂h₂²)/8 below the surface, so
+// the panelled body is thinner and farther from the wall than the true one. Cs near a wall is
+// about seven times as sensitive to that depth as to the radius itself (docs/biem.md,
+// "Where the error came from"), which made it the largest error of the method.
+//
+// This moves every corner outward along its mean panel normal by the mean depth of the panels
+// around it (the pole corners along the axis), a few times over, so that the panel centroids
+// land on the true surface (the profile's, sections (y/b)² + (z/a)² = 1) to a small fraction
+// of the sagitta. The grid stays a mirror image of itself about y = 0 exactly (corner (k, nt −
+// l) is set to the mirror of corner (k, l)) and depends on the profile and panel counts only,
+// never on the placement. Returns the largest remaining |depth| over the panels, over the
+// largest panel radius.
+double offset_to_collocate_on_surface(const Profile& profile, CornerGrid& grid);
+
+// The signed distance along the unit vector `n` from `p` to the true surface: t with p + t n on
+// it (> 0 when p is inside), searched within |t| <= reach; 0 when the surface is not crossed.
+double depth_below_surface(const Profile& profile, const Eigen::Vector3d& p,
+                           const Eigen::Vector3d& n, double reach);
+
+// The area of the true surface under the quadrilateral (or pole triangle) with these corners on
+// it: the bilinear patch through them is cut into m × m pieces whose corners are projected onto
+// the surface in their section plane (x kept, (y, z) scaled onto the section ellipse), and the
+// flat pieces' areas summed for m = 2 and 4 and Richardson-combined ((16 A₄ − A₂)/15), which
+// leaves O(h⁴): the loads and the added mass integrate over this area (Panel::surface_area).
+double surface_patch_area(const Profile& profile, const std::array<Eigen::Vector3d, 4>& corners);
+
+}  // namespace tl::model
