@@ -17,7 +17,7 @@ tl_add_test(test_model_io
   LIBS tl_model tl_test_support)
 tl_add_test(test_model_biem
   SOURCES biem/test_influence.cpp biem/test_sphere.cpp biem/test_spheroid.cpp biem/test_wall.cpp
-          biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp
+          biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp biem/test_accuracy.cpp
   LIBS tl_model tl_model_reference tl_test_support)
 tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp LIBS tl_model tl_model_reference tl_test_support)
 tl_add_test(test_model_biem_heavy SOURCES biem/test_biem_convergence_heavy.cpp LIBS tl_model tl_model_reference
@@ -30,5 +30,6 @@ endif()
 tl_add_test(test_model_reference SOURCES reference/test_references.cpp LIBS tl_model_reference)
 tl_add_test(test_model_reference_heavy SOURCES reference/test_references_heavy.cpp
   LIBS tl_model_reference LABELS heavy)
-tl_add_test(test_model_accuracy_heavy SOURCES biem/test_accuracy_diagnosis_heavy.cpp
+tl_add_test(test_model_accuracy_heavy
+  SOURCES biem/test_accuracy_diagnosis_heavy.cpp biem/test_accuracy_heavy.cpp
   LIBS tl_model tl_model_reference LABELS heavy)

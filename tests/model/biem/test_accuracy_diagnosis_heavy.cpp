@@ -1,4 +1,5 @@
-// Heavy: where the panel code's error comes from, each stage fed the exact answer in turn.
+// Heavy: where the panel code's error comes from, each stage fed the exact answer in turn, on
+// the inscribed mesh of before (corners on the surface) and the panelizer's (centroids on it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,75 +21,72 @@ namespace {
 using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 
-Vehicle sphere(int nt, int nx, double gap) {
-  Vehicle v;
-  v.shape = Spheroid{1.0, 1.0};
-  v.pivot = Vector3d(0.5, 0.0, 0.0);
-  v.nt = nt;
-  v.nx = nx;
-  v.placement.gap_over_d = gap;
-  return v;
+struct Breakdown {
+  double depth;        // mean centroid depth below the sphere, over R
+  double integration;  // Cs error with the exact velocity at the centroids' projections
+  double gradient;     // Cs error with the exact φ there, through the surface gradient
+  double total;        // Cs error of the whole prediction
+};
+
+// The sphere (R = 0.5, centre (0.5, 0, 0)) at gap/D 0.1 against the image series.
+Breakdown breakdown(const Mesh& mesh, const reference::SphereNearWall& exact) {
+  const double R = 0.5, q = 0.5 * 1000.0, s = kPi * R * R;
+  const Vector3d centre(0.5, 0.0, 0.0);
+  PredictOptions o;
+  o.reference = {s, 2 * R};
+  o.added_mass = false;
+  const Prediction p = predict(mesh, Flow{}, o);
+  std::vector<Vector3d> v_exact(mesh.size());
+  Eigen::VectorXd phi_exact(mesh.size());
+  double area = 0.0, depth = 0.0;
+  for (int i = 0; i < mesh.size(); ++i) {
+    const Vector3d c = (mesh.panel(i).centroid - centre) / R;
+    v_exact[i] = exact.velocity(c.normalized());
+    phi_exact(i) = R * exact.potential(c.normalized());
+    area += mesh.panel(i).area;
+    depth += (1.0 - c.norm()) * mesh.panel(i).area;
+  }
+  const double cs = exact.cs();
+  auto cs_of = [&](const std::vector<Vector3d>& v) {
+    return -pressure_loads(mesh, v, 1.0, 1000.0).force.z() / (q * s) / cs - 1.0;
+  };
+  return {depth / area, cs_of(v_exact), cs_of(surface_velocity(mesh, phi_exact, Vector3d::UnitX())),
+          p.coefficients.cs / cs - 1.0};
 }
 
-TEST(AccuracyDiagnosis, SphereNearTheWall) {
+// What each stage contributes, printed for docs/biem.md ("Where the error came from"). The
+// assertions pin the diagnosis: on the inscribed mesh the centroids are a sagitta deep and the
+// whole prediction is 2–3.5 sagittas ((π/n)²) low; on the panelizer's mesh the centroids are on
+// the surface and the prediction within a third of a sagitta (measured −0.58 % at 24, −0.13 %
+// at 48). The integration alone (midpoint rule on the true patches) is second order at about
+// half a sagitta (0.48 measured: 0.6 allowed). The gradient of the exact φ alone is worse
+// (−3.7 %, −0.95 %) and is compensated by the solution's own error: printed, not asserted,
+// because it is a property of the present fit that a better one may change.
+TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
   const double gap = 0.1, R = 0.5;
   const reference::SphereNearWall exact(gap);
-  const Vector3d centre(0.5, 0.0, 0.0);
-  auto unit = [&](const Vector3d& p) -> Vector3d { return (p - centre) / R; };
   for (int n : {24, 48}) {
-    const Vehicle v = sphere(n, n, gap);
-    const Profile profile(v);
-    const Mesh mesh = panelize(v, profile);
-    PredictOptions o;
-    o.reference = reference_for(profile);
-    o.added_mass = false;
-    const Prediction p = predict(mesh, flow_for(v), o);
-    const double q = 0.5 * 1000.0, s = kPi * R * R;
-    // Integration alone: the exact velocity at each centroid's radial projection onto the sphere.
-    std::vector<Vector3d> v_exact(mesh.size());
-    Eigen::VectorXd phi_exact(mesh.size());
-    double area = 0.0, depth = 0.0, phi_err = 0.0, phi_max = 0.0;
-    for (int i = 0; i < mesh.size(); ++i) {
-      const Vector3d c = unit(mesh.panel(i).centroid);
-      const Vector3d on = c.normalized();
-      v_exact[i] = exact.velocity(on);
-      phi_exact(i) = R * exact.potential(on);
-      area += mesh.panel(i).area;
-      depth += (1.0 - c.norm()) * mesh.panel(i).area;
-      phi_err = std::max(phi_err, std::abs(p.phi(i) - phi_exact(i)));
-      phi_max = std::max(phi_max, std::abs(phi_exact(i)));
+    Vehicle v;
+    v.shape = Spheroid{1.0, 1.0};
+    v.pivot = Vector3d(0.5, 0.0, 0.0);
+    v.nt = v.nx = n;
+    v.placement.gap_over_d = gap;
+    const Mesh after = panelize(v);
+    const Mesh before = testing::spheroid_mesh(R, R, n, n, Vector3d(0.5, 0.0, 0.0), 0.0,
+                                               Vector3d(0.5, 0.0, 0.0), R + 2 * R * gap);
+    const Breakdown b = breakdown(before, exact), a = breakdown(after, exact);
+    for (const auto& [name, x] : {std::pair{"inscribed", b}, std::pair{"panelizer", a}}) {
+      std::printf("sphere gap/D 0.1 %2dx%2d %-9s: centroid depth %.2e R; Cs error: exact V -> "
+                  "integration %+.3f %%, exact phi -> gradient -> integration %+.3f %%, "
+                  "prediction %+.3f %%\n",
+                  n, n, name, x.depth, 100 * x.integration, 100 * x.gradient, 100 * x.total);
     }
-    const PressureLoads li = pressure_loads(mesh, v_exact, 1.0, 1000.0);
-    const std::vector<Vector3d> vg = surface_velocity(mesh, phi_exact, Vector3d::UnitX());
-    const PressureLoads lg = pressure_loads(mesh, vg, 1.0, 1000.0);
-    const double cs = exact.cs();
-    std::printf(
-        "sphere gap/D %.2f %dx%d: area deficit %+.3e, mean centroid depth %.3e R; max |phi err| %.2e "
-        "of %.2e\n  Cs panel %.6f (%+.3f %%); exact phi -> gradient -> integration %+.3f %%; exact V "
-        "-> integration %+.3f %%\n",
-        gap, n, n, area / (4 * kPi * R * R) - 1.0, depth / area, phi_err, phi_max,
-        p.coefficients.cs, 100 * (p.coefficients.cs / cs - 1), 100 * (-lg.force.z() / (q * s) / cs - 1),
-        100 * (-li.force.z() / (q * s) / cs - 1));
-  }
-}
-
-TEST(AccuracyDiagnosis, SphereScaledOutwards) {
-  const double R = 0.5;
-  for (double gap : {0.05, 0.5}) {
-  const double cs = reference::SphereNearWall(gap).cs();
-  for (int n : {24}) {
-    for (double c : {0.0, 0.25, 0.5, 0.75}) {
-      const double f = 1.0 + c * std::pow(kPi / n, 2);
-      const Mesh mesh = testing::sphere_mesh(R * f, n, n, R + 2 * R * gap);
-      PredictOptions o;
-      o.reference = {kPi * R * R, 2 * R};
-      o.added_mass = true;
-      const Prediction p = predict(mesh, Flow{}, o);
-      const double m = p.added_mass(0, 0) / (0.5 * 1000.0 * 4.0 / 3.0 * kPi * R * R * R);
-      std::printf("gap %.2f n %d c %.3f: Cs %+.3f %%  surge m %+.3f %%\n", gap, n, c, 100 * (p.coefficients.cs / cs - 1),
-                  100 * (m / reference::SphereNearWall(gap).parallel_added_mass() - 1));
-    }
-  }
+    const double sagitta = std::pow(kPi / n, 2);  // (κh)² scale of the depth
+    EXPECT_GT(b.depth, 0.3 * sagitta);
+    EXPECT_LT(std::abs(a.depth), 1e-4 * sagitta);
+    EXPECT_LT(b.total, -2.0 * sagitta);  // 6 % low at 24, 1.5 % at 48 (was)
+    EXPECT_LT(std::abs(a.total), 0.5 * sagitta);
+    EXPECT_LT(std::abs(a.integration), 0.6 * sagitta);
   }
 }
 

@@ -103,7 +103,7 @@ TEST(LambAndMfs, UnboundedPitchedSpheroidGivesLambsCoefficientsAndMunksMoment) {
   EXPECT_NEAR(r.cm / munk_cm, 1.0, 2e-6);
   // d'Alembert: no force; the quadrature's rounding is 1e-15, the residual flow's 1e-7.
   EXPECT_LT(std::abs(r.cs) + std::abs(r.cx), 1e-6);
-  // Lamb's values as tabulated (Newman, Marine Hydrodynamics, Fig. 4.8 region; docs/biem.md).
+  // Lamb's values to the five digits docs/biem.md has always quoted for L/D 6.
   EXPECT_NEAR(k.k1, 0.04518, 5e-6);
   EXPECT_NEAR(k.k2, 0.91712, 5e-6);
   EXPECT_NEAR(k.k_rot, 0.76231, 5e-6);

@@ -1,4 +1,5 @@
-// The MFS spheroid references converge to the digits they are used for (heavy: ~1 min each).
+// The MFS spheroid references converge to the digits they are used for, and give the tabulated
+// values (heavy: up to a minute each).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,15 +7,14 @@
 #include <numbers>
 
 #include "tests/model/reference/mfs_spheroid.hpp"
+#include "tests/model/reference/spheroid_values.hpp"
 
 namespace tl::model::reference {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-struct Case {
-  double l_over_d, gap_over_d, pitch_deg;
-};
+using Case = SpheroidNearWall;
 
 // Three source counts, each about 2.2 times the last. The differences must shrink (the method
 // converges, geometrically in the source spacing) and the last must be below 1e-4 relative for
@@ -43,12 +43,14 @@ TEST_P(MfsConvergence, CsAndCmSettleAsSourcesAreAdded) {
   EXPECT_LT(std::abs(cs[2] - cs[1]), std::abs(cs[1] - cs[0]));
   EXPECT_LT(std::abs(cs[2] / cs[1] - 1.0), 1e-4);
   EXPECT_LT(std::abs(cm[2] - cm[1]), 2e-4 * (std::abs(cm[2]) + 1e-3));
+  // And the tabulated values (spheroid_values.hpp, 2048 sources) are what the method gives:
+  // within 3e-5, the table's own stated accuracy plus the difference 1512 sources leave.
+  EXPECT_NEAR(cs[2] / c.cs, 1.0, 3e-5);
+  EXPECT_NEAR(cm[2], c.cm, 3e-5);
 }
 
 INSTANTIATE_TEST_SUITE_P(Spheroids, MfsConvergence,
-                         ::testing::Values(Case{6, 0.05, 0}, Case{6, 0.1, 0}, Case{6, 0.5, 0},
-                                           Case{8, 0.1, 0}, Case{8, 0.5, 0}, Case{6, 0.2, 5},
-                                           Case{6, 0.2, -5}));
+                         ::testing::ValuesIn(kSpheroidNearWall));
 
 }  // namespace
 }  // namespace tl::model::reference

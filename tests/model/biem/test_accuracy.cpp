@@ -1,0 +1,40 @@
+// The panelizer's Cs near the wall against the sphere's exact image series, at a small mesh.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "model/geometry/panelizer.hpp"
+#include "model/geometry/profile.hpp"
+#include "model/prediction/prediction.hpp"
+#include "model/prediction/vehicle_prediction.hpp"
+#include "tests/model/reference/sphere_wall.hpp"
+
+namespace tl::model {
+namespace {
+
+// 24 x 24 = 576 panels (the example sphere's count) at gap/D 0.1: −0.58 % against the series
+// now, −6.1 % when the corners were on the surface and the centroids a sagitta inside it
+// (docs/biem.md, "Where the error came from"). 1 % is the bound for the defaults, and
+// an inscribed mesh, a lost surface area or a wrong image fails it several times over.
+TEST(Accuracy, SphereAtTheExamplesCountIsWithinOnePercentOfTheImageSeries) {
+  const double gap = 0.1;
+  Vehicle v;
+  v.shape = Spheroid{1.0, 1.0};
+  v.pivot = Eigen::Vector3d(0.5, 0.0, 0.0);
+  v.nt = v.nx = 24;
+  v.placement.gap_over_d = gap;
+  const Profile profile(v);
+  PredictOptions o;
+  o.reference = reference_for(profile);
+  o.added_mass = false;
+  const Prediction p = predict(panelize(v, profile), flow_for(v), o);
+  const double exact = reference::SphereNearWall(gap).cs();
+  std::printf("sphere 24x24 gap/D 0.1: Cs %.6f, series %.6f (%+.2f %%)\n", p.coefficients.cs, exact,
+              100 * (p.coefficients.cs / exact - 1));
+  EXPECT_NEAR(p.coefficients.cs / exact, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace tl::model
