@@ -2,7 +2,6 @@
 # geometry/ needs only common; io/ reads and writes geometry/; biem/ solves on a geometry/ mesh;
 # prediction/ runs biem/ for a vehicle at a gap and pitch.
 add_library(tl_model STATIC
-  geometry/true_surface.cpp
   geometry/flat_panel.cpp
   geometry/mesh.cpp
   geometry/mesh_summary.cpp
@@ -12,6 +11,7 @@ add_library(tl_model STATIC
   geometry/panelizer.cpp
   geometry/placement.cpp
   geometry/profile.cpp
+  geometry/true_surface.cpp
   geometry/vehicle.cpp
   io/inp_reader.cpp
   io/list_directed.cpp

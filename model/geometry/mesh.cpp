@@ -9,7 +9,12 @@ Mesh::Mesh(int nt, int nx, std::vector<Panel> panels, const Eigen::Vector3d& piv
            std::optional<double> wall_height)
     : nt_(nt), nx_(nx), panels_(std::move(panels)), pivot_(pivot), wall_height_(wall_height) {
   flat_panels_.reserve(panels_.size());
-  for (const Panel& p : panels_) flat_panels_.push_back(flat_panel(p));
+  for (Panel& p : panels_) {
+    // A panel built without a surface area (by hand, not by make_panel) stands for its own
+    // flat area, rather than for nothing: the loads and the added mass integrate over it.
+    if (!(p.surface_area > 0.0)) p.surface_area = p.area;
+    flat_panels_.push_back(flat_panel(p));
+  }
 }
 
 }  // namespace tl::model

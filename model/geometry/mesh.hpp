@@ -25,7 +25,8 @@ class Mesh {
   Mesh() = default;  // no panels: what predict() refuses
 
   // The panels as given, ring by ring (nt around, nx along), not checked here: predict()
-  // refuses a mesh whose layout or geometry is unusable, with a message for the user.
+  // refuses a mesh whose layout or geometry is unusable, with a message for the user. A panel
+  // whose surface_area is not positive gets its flat area.
   Mesh(int nt, int nx, std::vector<Panel> panels, const Eigen::Vector3d& pivot,
        std::optional<double> wall_height);
 

@@ -11,9 +11,9 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
-#include "model/geometry/true_surface.hpp"
 #include "model/geometry/panel_frame.hpp"
 #include "model/geometry/placement.hpp"
+#include "model/geometry/true_surface.hpp"
 
 namespace tl::model {
 namespace {

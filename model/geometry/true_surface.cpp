@@ -84,8 +84,9 @@ double offset_to_collocate_on_surface(const Profile& profile, CornerGrid& g) {
   std::vector<Vector3d> normal(depth.size());
   double residual = 0.0;
   // Each pass moves a corner by the mean of its panels' depths; the centroid then moves by
-  // the mean of its corners' moves, so the depths fall by the curvature's variation across a
-  // panel: ~10x per pass measured, and four passes leave < 1e-3 of the sagitta.
+  // the mean of its corners' moves, so what is left is the depths' variation from panel to
+  // panel. Four passes leave the 24 x 24 sphere's mean centroid depth at 7e-8 R, against a
+  // sagitta of 7.8e-3 R (test_panelizer.cpp bounds the worst panel at 5 % of it).
   for (int pass = 0; pass <= 4; ++pass) {
     double radius = 0.0;
     residual = 0.0;

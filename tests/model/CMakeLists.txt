@@ -1,5 +1,6 @@
 # model/ suites, one per sub-folder. The default BIEM suite keeps to meshes of <= ~900 panels;
 # the convergence studies are the separate heavy executable.
+
 # The independent references (exact series, closed forms, the method of fundamental solutions)
 # that the panel code and its error estimate are judged against: test-only, no tl_model code.
 add_library(tl_model_reference STATIC

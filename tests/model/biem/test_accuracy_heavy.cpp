@@ -78,10 +78,10 @@ TEST(AccuracyHeavy, SpheroidAddedMassAndMunkMomentAgainstLamb) {
 
 // The spheroids near the wall at 40 x 80 (L/D 6) and 40 x 100 (L/D 8) against the MFS. The
 // issue's goal (0.5 % at gap/D >= 0.1) is NOT met yet: measured −1.6 % at gap/D 0.1 for L/D 6
-// (it was −2.9 % on the inscribed mesh); the remaining error is set by the panels around and
-// falls more slowly than second order there (−5.7, −1.6, −0.86 % at 20, 40, 60 around), which
-// points at the resolution of the gap flow under the body. Bounded at 2.5 % so that a
-// regression shows; docs/biem.md has the table.
+// (it was −2.9 % on the inscribed mesh); the remaining error is set by the panels around, falls
+// more slowly than second order there (−5.7, −1.6, −0.86 % at 20, 40, 60 around) and is nearly
+// the same fraction at every gap (−1.5 … −1.8 % for all cases here). Bounded at 2.5 % (4 % at
+// gap/D 0.05, whose goal is 2 %) so that a regression shows; docs/biem.md has the table.
 TEST(AccuracyHeavy, SpheroidsNearTheWallAgainstTheMfs) {
   for (const reference::SpheroidNearWall& c : reference::kSpheroidNearWall) {
     if (c.gap_over_d < 0.1 && c.l_over_d == 8) continue;  // the slowest case; L/D 6 covers it
