@@ -83,7 +83,10 @@ TEST(MeshExport, TecplotIsOneFepointQuadrilateralZoneInTheRequestedUnit) {
   for (int i = 0; i < 80; ++i) {
     Eigen::Vector3d p;
     in >> p.x() >> p.y() >> p.z();
-    EXPECT_LT((p * 0.3048 - m.panel(i / 4).corners[i % 4]).norm(), 1e-8);
+    // Nine significant digits: half a unit in the ninth digit of each coordinate, at most
+    // 5e-9 |c| each, so 1e-8 (1 + |c|) with room for the unit's conversion.
+    const Eigen::Vector3d& c = m.panel(i / 4).corners[i % 4];
+    EXPECT_LT((p * 0.3048 - c).norm(), 1e-8 * (1.0 + c.norm()));
   }
   for (int e = 0; e < 20; ++e) {
     for (int j = 1; j <= 4; ++j) {
