@@ -11,6 +11,7 @@ add_library(tl_model STATIC
   geometry/panelizer.cpp
   geometry/placement.cpp
   geometry/profile.cpp
+  geometry/true_surface.cpp
   geometry/vehicle.cpp
   io/inp_reader.cpp
   io/list_directed.cpp

@@ -1,0 +1,94 @@
+// Heavy: where the panel code's error comes from, each stage fed the exact answer in turn, on
+// the inscribed mesh of before (corners on the surface) and the panelizer's (centroids on it).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "model/biem/pressure_forces.hpp"
+#include "model/biem/surface_velocity.hpp"
+#include "model/geometry/panelizer.hpp"
+#include "model/geometry/profile.hpp"
+#include "model/prediction/prediction.hpp"
+#include "model/prediction/vehicle_prediction.hpp"
+#include "tests/model/reference/sphere_wall.hpp"
+#include "tests/model/spheroid_mesh.hpp"
+
+namespace tl::model {
+namespace {
+
+using Eigen::Vector3d;
+constexpr double kPi = std::numbers::pi;
+
+struct Breakdown {
+  double depth;        // mean centroid depth below the sphere, over R
+  double integration;  // Cs error with the exact velocity at the centroids' projections
+  double gradient;     // Cs error with the exact φ there, through the surface gradient
+  double total;        // Cs error of the whole prediction
+};
+
+// The sphere (R = 0.5, centre (0.5, 0, 0)) at gap/D 0.1 against the image series.
+Breakdown breakdown(const Mesh& mesh, const reference::SphereNearWall& exact) {
+  const double R = 0.5, q = 0.5 * 1000.0, s = kPi * R * R;
+  const Vector3d centre(0.5, 0.0, 0.0);
+  PredictOptions o;
+  o.reference = {s, 2 * R};
+  o.added_mass = false;
+  const Prediction p = predict(mesh, Flow{}, o);
+  std::vector<Vector3d> v_exact(mesh.size());
+  Eigen::VectorXd phi_exact(mesh.size());
+  double area = 0.0, depth = 0.0;
+  for (int i = 0; i < mesh.size(); ++i) {
+    const Vector3d c = (mesh.panel(i).centroid - centre) / R;
+    v_exact[i] = exact.velocity(c.normalized());
+    phi_exact(i) = R * exact.potential(c.normalized());
+    area += mesh.panel(i).area;
+    depth += (1.0 - c.norm()) * mesh.panel(i).area;
+  }
+  const double cs = exact.cs();
+  auto cs_of = [&](const std::vector<Vector3d>& v) {
+    return -pressure_loads(mesh, v, 1.0, 1000.0).force.z() / (q * s) / cs - 1.0;
+  };
+  return {depth / area, cs_of(v_exact), cs_of(surface_velocity(mesh, phi_exact, Vector3d::UnitX())),
+          p.coefficients.cs / cs - 1.0};
+}
+
+// What each stage contributes, printed for docs/biem.md ("Where the error came from"). The
+// assertions pin the diagnosis: on the inscribed mesh the centroids are a sagitta deep and the
+// whole prediction is 2–3.5 sagittas ((π/n)²) low; on the panelizer's mesh the centroids are on
+// the surface and the prediction within a third of a sagitta (measured −0.58 % at 24, −0.13 %
+// at 48). The integration alone (midpoint rule on the true patches) is second order at about
+// half a sagitta (0.48 measured: 0.6 allowed). The gradient of the exact φ alone is worse
+// (−3.7 %, −0.95 %) and is compensated by the solution's own error: printed, not asserted,
+// because it is a property of the present fit that a better one may change.
+TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
+  const double gap = 0.1, R = 0.5;
+  const reference::SphereNearWall exact(gap);
+  for (int n : {24, 48}) {
+    Vehicle v;
+    v.shape = Spheroid{1.0, 1.0};
+    v.pivot = Vector3d(0.5, 0.0, 0.0);
+    v.nt = v.nx = n;
+    v.placement.gap_over_d = gap;
+    const Mesh after = panelize(v);
+    const Mesh before = testing::spheroid_mesh(R, R, n, n, Vector3d(0.5, 0.0, 0.0), 0.0,
+                                               Vector3d(0.5, 0.0, 0.0), R + 2 * R * gap);
+    const Breakdown b = breakdown(before, exact), a = breakdown(after, exact);
+    for (const auto& [name, x] : {std::pair{"inscribed", b}, std::pair{"panelizer", a}}) {
+      std::printf("sphere gap/D 0.1 %2dx%2d %-9s: centroid depth %.2e R; Cs error: exact V -> "
+                  "integration %+.3f %%, exact phi -> gradient -> integration %+.3f %%, "
+                  "prediction %+.3f %%\n",
+                  n, n, name, x.depth, 100 * x.integration, 100 * x.gradient, 100 * x.total);
+    }
+    const double sagitta = std::pow(kPi / n, 2);  // (κh)² scale of the depth
+    EXPECT_GT(b.depth, 0.3 * sagitta);
+    EXPECT_LT(std::abs(a.depth), 1e-4 * sagitta);
+    EXPECT_LT(b.total, -2.0 * sagitta);  // 6 % low at 24, 1.5 % at 48 (was)
+    EXPECT_LT(std::abs(a.total), 0.5 * sagitta);
+    EXPECT_LT(std::abs(a.integration), 0.6 * sagitta);
+  }
+}
+
+}  // namespace
+}  // namespace tl::model
