@@ -12,7 +12,8 @@ tl_add_test(test_model_biem
   SOURCES biem/test_influence.cpp biem/test_sphere.cpp biem/test_spheroid.cpp biem/test_wall.cpp
           biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp
   LIBS tl_model tl_test_support)
-tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp LIBS tl_model tl_test_support)
+tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp
+          prediction/test_discretization_error.cpp LIBS tl_model tl_test_support)
 tl_add_test(test_model_biem_heavy SOURCES biem/test_biem_convergence_heavy.cpp LIBS tl_model
   LABELS heavy)
 

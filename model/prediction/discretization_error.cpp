@@ -1,0 +1,184 @@
+// Nested meshes of one vehicle through predict(), and Richardson's error of the finest, order checked.
+#include "model/prediction/discretization_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "common/number_format.hpp"
+
+namespace tl::model {
+namespace {
+
+// The count nearest to `exact` with the parity of `like` (a tie goes to the finer count).
+int same_parity_near(double exact, int like) {
+  const int n = static_cast<int>(std::lround(exact));
+  if ((n - like) % 2 == 0) return n;
+  return (exact >= n) ? n + 1 : n - 1;
+}
+
+std::string count_text(PanelCount c) {
+  return std::to_string(c.around) + "x" + std::to_string(c.along);
+}
+
+// Below this a change is round-off, not discretization: the coefficients are O(1e-3 .. 1) and
+// a dense LU solve keeps them to ~1e-13; an added-mass entry is judged on its matrix's scale.
+constexpr double kRoundOff = 1e-11;
+
+// The observed order from three values on meshes of sizes h1 < h2 < h3, for refinement ratios
+// that need not be equal (Celik et al. 2008, J. Fluids Eng. 130, 078001, eqs. 3-4): the fixed
+// point of p = ln(|e32/e21|) / ln r21 + ln((r21^p − 1)/(r32^p − 1)) / ln r21 for monotone
+// changes (e21 and e32 of one sign).
+double observed_order(double e21, double e32, double r21, double r32) {
+  const double ratio = std::abs(e32 / e21);
+  double p = std::log(ratio) / std::log(r21);
+  for (int i = 0; i < 200; ++i) {
+    if (!(p > 0.0) || !std::isfinite(p)) break;
+    const double next =
+        (std::log(ratio) + std::log((std::pow(r21, p) - 1.0) / (std::pow(r32, p) - 1.0))) /
+        std::log(r21);
+    if (std::abs(next - p) < 1e-10) return next;
+    p = next;
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<PanelCount> nested_counts(PanelCount finest, const ErrorEstimateOptions& options,
+                                      std::string* why) {
+  std::vector<PanelCount> out{finest};
+  for (int k = 1; k < options.levels; ++k) {
+    const double scale = std::pow(options.ratio, k);
+    const PanelCount c{same_parity_near(finest.around / scale, finest.around),
+                       same_parity_near(finest.along / scale, finest.along)};
+    if (c.around < options.min_around || c.along < options.min_along) {
+      if (why)
+        *why = "a mesh " + format_significant(scale, 3) + " times coarser than " +
+               count_text(finest) + " would have " + count_text(c) + " panels, below the " +
+               std::to_string(options.min_around) + "x" + std::to_string(options.min_along) +
+               " the estimate needs";
+      break;
+    }
+    if (c.around >= out.back().around || c.along >= out.back().along) break;  // no refinement
+    out.push_back(c);
+  }
+  return out;
+}
+
+ErrorEstimate richardson_error(const std::vector<double>& f, const std::vector<double>& h,
+                               const ErrorEstimateOptions& o) {
+  ErrorEstimate out;
+  if (f.size() < 2 || f.size() != h.size()) {
+    out.why = "one mesh only: the panel count is too small for a coarser mesh";
+    return out;
+  }
+  for (double v : f)
+    if (!std::isfinite(v)) {
+      out.why = "a mesh gave a value that is not finite";
+      return out;
+    }
+  const double e21 = f[1] - f[0];
+  const double r21 = h[1] / h[0];
+  if (f.size() == 2) {
+    // Two meshes cannot show the order: the formal one is assumed, with Roache's larger factor
+    // for an order that was not verified.
+    out.error = std::max(o.safety_two * std::abs(e21) / (std::pow(r21, o.formal_order) - 1.0),
+                         o.relative_resolution * std::abs(f[0]));
+    return out;
+  }
+  const double e32 = f[2] - f[1];
+  const double r32 = h[2] / h[1];
+  const double floor = kRoundOff * std::max({1.0, std::abs(f[0]), std::abs(f[1]), std::abs(f[2])});
+  if (std::abs(e21) <= floor && std::abs(e32) <= floor) {
+    out.error = std::max(std::abs(e21), std::abs(e32));  // converged to round-off
+    return out;
+  }
+  if (e21 * e32 < 0.0) {
+    out.why = "the three meshes oscillate (" + format_significant(f[2], 6) + ", " +
+              format_significant(f[1], 6) + ", " + format_significant(f[0], 6) +
+              "), not yet converging monotonically";
+    return out;
+  }
+  if (std::abs(e21) >= std::abs(e32) || e21 == 0.0) {
+    out.why = "the change does not shrink on refinement (" + format_significant(std::abs(e32), 3) +
+              " then " + format_significant(std::abs(e21), 3) + ")";
+    return out;
+  }
+  const double p = observed_order(e21, e32, r21, r32);
+  out.order = p;
+  if (!(p >= o.min_order && p <= o.max_order)) {
+    out.why = "the observed order " + format_significant(p, 3) + " lies outside " +
+              format_significant(o.min_order, 2) + " .. " + format_significant(o.max_order, 2) +
+              ": the meshes are not in the asymptotic range";
+    return out;
+  }
+  // An order above the formal one is not trusted to extrapolate further than the formal order
+  // would: the estimate never shrinks because the three meshes happened to converge fast.
+  const double p_used = std::min(p, o.formal_order);
+  out.error = std::max(o.safety_three * std::abs(e21) / (std::pow(r21, p_used) - 1.0),
+                       o.relative_resolution * std::abs(f[0]));
+  return out;
+}
+
+PredictionWithError predict_with_error(const MeshForCount& mesh_for, PanelCount finest,
+                                       const Flow& flow, const PredictOptions& options,
+                                       const ErrorEstimateOptions& estimate) {
+  PredictionWithError out;
+  std::string why_fewer;
+  out.meshes = nested_counts(finest, estimate, &why_fewer);
+  std::vector<Prediction> solved;
+  std::vector<double> h;  // mesh size ∝ N^(-1/2) on a surface (Celik et al. 2008, eq. 1)
+  std::string why_missing;
+  for (std::size_t k = 0; k < out.meshes.size(); ++k) {
+    const PanelCount c = out.meshes[k];
+    if (k == 0) {
+      solved.push_back(predict(mesh_for(c), flow, options));  // the reported one: its errors stand
+    } else {
+      try {
+        solved.push_back(predict(mesh_for(c), flow, options));
+      } catch (const std::exception& e) {
+        why_missing = "the coarser mesh " + count_text(c) + " could not be solved: " + e.what();
+        out.meshes.resize(k);
+        break;
+      }
+    }
+    h.push_back(1.0 / std::sqrt(static_cast<double>(c.around) * c.along));
+  }
+  out.finest = solved.front();
+  if (why_missing.empty() && out.meshes.size() < 2) why_missing = why_fewer;
+
+  auto estimate_of = [&](auto&& value) {
+    if (!why_missing.empty()) return ErrorEstimate{std::nullopt, std::nullopt, why_missing};
+    std::vector<double> f;
+    for (const Prediction& p : solved) f.push_back(value(p));
+    return richardson_error(f, h, estimate);
+  };
+  out.cs = estimate_of([](const Prediction& p) { return p.coefficients.cs; });
+  out.cm = estimate_of([](const Prediction& p) { return p.coefficients.cm; });
+  out.cx = estimate_of([](const Prediction& p) { return p.coefficients.cx; });
+  out.cz = estimate_of([](const Prediction& p) { return p.coefficients.cz; });
+  if (options.added_mass) {
+    // An entry is judged against its matrix's scale: the off-diagonal terms that vanish by
+    // symmetry are round-off there, not something to extrapolate.
+    const double scale = out.finest.added_mass.cwiseAbs().maxCoeff();
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) {
+        const double unit = scale > 0.0 ? scale : 1.0;
+        const ErrorEstimate e =
+            estimate_of([&](const Prediction& p) { return p.added_mass(r, c) / unit; });
+        if (e.error) out.added_mass_error(r, c) = *e.error * unit;
+      }
+  }
+  out.method = std::to_string(out.meshes.size()) + " meshes";
+  for (std::size_t k = 0; k < out.meshes.size(); ++k) {
+    out.method.append(k == 0 ? " " : ", ");
+    out.method.append(count_text(out.meshes[k]));
+  }
+  out.method += out.meshes.size() >= 3   ? " (Richardson, observed order checked)"
+                : out.meshes.size() == 2 ? " (Richardson, formal order 2 assumed)"
+                                         : " (no estimate)";
+  return out;
+}
+
+}  // namespace tl::model
