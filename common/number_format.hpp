@@ -46,6 +46,16 @@ inline std::string format_significant_or_dash(double v, int digits) {
   return std::isfinite(v) ? format_significant(v, digits) : kNoNumber;
 }
 
+// A memory size for messages: "24 GB", "3.2 GB", "0.41 GB".
+inline std::string format_gigabytes(double bytes) {
+  const double gb = bytes / 1e9;
+  std::string s = gb >= 10.0 ? format_fixed(gb, 0)
+                  : gb >= 1.0 ? format_fixed(gb, 1)
+                              : format_significant(gb, 2);
+  s.append(" GB");
+  return s;
+}
+
 namespace detail {
 
 // The decimals of the ± rule: those of u's second significant digit, at least `min_decimals`

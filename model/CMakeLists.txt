@@ -25,6 +25,7 @@ add_library(tl_model STATIC
   biem/pressure_forces.cpp
   biem/solver.cpp
   biem/surface_velocity.cpp
+  prediction/accuracy.cpp
   prediction/discretization_error.cpp
   prediction/prediction.cpp
   prediction/sweep.cpp

@@ -26,14 +26,6 @@ double seconds_since(Clock::time_point t0) {
 
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
-std::string gigabytes(double bytes) {
-  const double gb = bytes / 1e9;
-  return (gb >= 10.0  ? format_fixed(gb, 0)
-          : gb >= 1.0 ? format_fixed(gb, 1)
-                      : format_significant(gb, 2)) +
-         " GB";
-}
-
 void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {
   if (!flow.velocity.allFinite() || !(flow.velocity.norm() > 0.0) ||
       !std::isfinite(flow.velocity.norm()))
@@ -67,11 +59,11 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
   const double need = dense_solve_bytes(mesh.size(), columns);
   const MemoryLimit limit =
       options.memory_limit ? MemoryLimit{*options.memory_limit,
-                                         "the limit given is " + gigabytes(*options.memory_limit)}
+                                         "the limit given is " + format_gigabytes(*options.memory_limit)}
                            : available_memory();
   if (limit.bytes > 0.0 && need > limit.bytes) {
     throw InputError("", 0, "panels",
-                     std::to_string(mesh.size()) + " panels need about " + gigabytes(need) +
+                     std::to_string(mesh.size()) + " panels need about " + format_gigabytes(need) +
                          " for the dense influence matrices; " + limit.what + ": use fewer panels");
   }
   if (mesh.wall_height()) {
@@ -105,14 +97,14 @@ MemoryLimit available_memory() {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   if (pages > 0 && page > 0) {
     out.bytes = static_cast<double>(pages) * static_cast<double>(page);
-    out.what = "this machine has " + gigabytes(out.bytes);
+    out.what = "this machine has " + format_gigabytes(out.bytes);
   }
   rlimit as{};
   if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
     const double cap = static_cast<double>(as.rlim_cur);
     if (out.bytes <= 0.0 || cap < out.bytes) {
       out.bytes = cap;
-      out.what = "this process may use " + gigabytes(cap) + " (ulimit -v)";
+      out.what = "this process may use " + format_gigabytes(cap) + " (ulimit -v)";
     }
   }
   return out;

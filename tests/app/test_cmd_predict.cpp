@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -113,6 +114,59 @@ TEST(CmdPredict, BadInputExitsTwoWithTheFieldAndWritesNothing) {
   EXPECT_NE(big.out.find("250000 panels need about 1000 GB"), std::string::npos) << big.out;
   EXPECT_NE(big.out.find("use fewer panels"), std::string::npos) << big.out;
   fs::remove_all(vtk.parent_path());
+}
+
+const std::string kSphere = TL_SOURCE_DIR "/examples/sphere.toml";
+
+TEST(CmdPredict, JsonGivesEachErrorBesideItsCoefficientAndTheExactAddedMassLiesInside) {
+  const CliRun r = tunnellab("predict " + kSphere + " --no-wall --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["discretization_error"]["meshes"], nlohmann::json({"24x24", "16x16", "10x10"}));
+  // The sphere's surge added mass is exactly ½ρV (ρ = 1000 kg/m³, D = 1 m): the 24x24 mesh is
+  // ~1.7 % low, and its estimated error must hold that.
+  const double exact = 0.5 * 1000.0 * std::numbers::pi / 6.0;
+  ASSERT_TRUE(j["added_mass_error"][0][0].is_number()) << j["added_mass_error"];
+  EXPECT_LE(std::abs(j["added_mass"][0][0].get<double>() - exact),
+            j["added_mass_error"][0][0].get<double>());
+  // No wall: Cs is zero by symmetry on every mesh, so its error is round-off, given, not null.
+  ASSERT_TRUE(j["Cs_error"].is_number());
+  EXPECT_LT(j["Cs_error"].get<double>(), 1e-10);
+}
+
+TEST(CmdPredict, AccuracyPicksTheMeshAndSaysWhich) {
+  const CliRun r =
+      tunnellab("predict " + kSphere + " --gap-over-d 0.5 --panels 12x12 --accuracy 10% --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  // 12x12 cannot carry two coarser meshes of 8 around: the search starts at 18x18, whose
+  // estimate (±15 % today) is not enough, so a finer mesh is chosen.
+  EXPECT_EQ(j["accuracy"]["tried"][0], "18x18");
+
+  EXPECT_EQ(j["accuracy"]["chosen"], j["discretization_error"]["meshes"][0]);
+  EXPECT_EQ(j["panels_around"].get<int>() * j["panels_along"].get<int>(), j["panels"].get<int>());
+  ASSERT_TRUE(j["Cs_error"].is_number());
+  EXPECT_LE(j["Cs_error"].get<double>(), 0.10 * j["Cs"].get<double>());
+  EXPECT_DOUBLE_EQ(j["accuracy"]["asked"].get<double>(), 0.10);
+  const CliRun human = tunnellab("predict " + kSphere + " --gap-over-d 0.5 --accuracy 10%");
+  ASSERT_EQ(human.status, 0) << human.out;
+  EXPECT_NE(human.out.find("chosen for 10 %"), std::string::npos) << human.out;
+  EXPECT_NE(human.out.find("\u00b1"), std::string::npos) << human.out;  // Cs ± e
+}
+
+TEST(CmdPredict, AnAccuracyBadlyWrittenOrBeyondMemoryIsRefusedWithExitTwo) {
+  for (const char* bad : {"0.5", "-1%", "abc", "0%", "100%"}) {
+    const CliRun r = tunnellab("predict " + kSphere + " --accuracy " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
+    EXPECT_NE(r.out.find("--accuracy"), std::string::npos) << bad << ": " << r.out;
+    EXPECT_NE(r.out.find("percentage"), std::string::npos) << bad << ": " << r.out;
+  }
+  // A millionth of a percent needs millions of panels: refused with the count and the memory.
+  const CliRun far = tunnellab("predict " + kSphere + " --gap-over-d 0.5 --accuracy 1e-6%");
+  EXPECT_EQ(far.status, 2) << far.out;
+  EXPECT_NE(far.out.find("--accuracy: reaching 1e-06 % needs about"), std::string::npos) << far.out;
+  EXPECT_TRUE(far.out.find(" GB") != std::string::npos ||
+              far.out.find("panel limits") != std::string::npos) << far.out;
 }
 
 TEST(CmdSweep, EveryCombinationGoesToTheCsvInOrder) {
