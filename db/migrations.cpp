@@ -116,6 +116,16 @@ CREATE INDEX predictions_lookup
   ON predictions(vehicle_sha256, panels_nt, panels_nx, gap_over_d, pitch_rad);
 )sql";
 
+// v3 -> v4: each prediction's discretization error beside its coefficients, in their units.
+// A prediction stored before has none: NULL, read back as missing, never made up.
+constexpr const char* kV3ToV4 = R"sql(
+ALTER TABLE predictions ADD COLUMN cs_error REAL CHECK (cs_error >= 0);
+ALTER TABLE predictions ADD COLUMN cm_error REAL CHECK (cm_error >= 0);
+ALTER TABLE predictions ADD COLUMN cx_error REAL CHECK (cx_error >= 0);
+ALTER TABLE predictions ADD COLUMN cz_error REAL CHECK (cz_error >= 0);
+ALTER TABLE predictions ADD COLUMN error_method TEXT NOT NULL DEFAULT '';
+)sql";
+
 struct Step {
   int to;
   const char* description;
@@ -125,6 +135,7 @@ struct Step {
 constexpr Step kSteps[] = {
     {2, "reductions in their own table, several per point", kV1ToV2},
     {3, "BIEM predictions", kV2ToV3},
+    {4, "each prediction's discretization error", kV3ToV4},
 };
 static_assert(sizeof kSteps / sizeof kSteps[0] == kSchemaVersion - 1,
               "one migration step per schema version after the first");

@@ -160,7 +160,8 @@ ReductionRecord read_reduction(SQLite::Database& db, SQLite::Statement& s) {
 
 constexpr const char* kPredictionColumns =
     "SELECT id, vehicle_sha256, panels_nt, panels_nx, gap_over_d, pitch_rad, cs, cm, cx, cy, cz, "
-    "added_mass_json, solve_seconds, timing_json, program_version, created_utc FROM predictions ";
+    "added_mass_json, solve_seconds, timing_json, program_version, created_utc, cs_error, "
+    "cm_error, cx_error, cz_error, error_method FROM predictions ";
 
 PredictionRecord read_prediction(SQLite::Statement& s) {
   PredictionRecord p;
@@ -180,6 +181,11 @@ PredictionRecord read_prediction(SQLite::Statement& s) {
   p.timing_json = s.getColumn(13).getString();
   p.program_version = s.getColumn(14).getString();
   p.created_utc = s.getColumn(15).getString();
+  p.cs_error = get_real(s.getColumn(16));
+  p.cm_error = get_real(s.getColumn(17));
+  p.cx_error = get_real(s.getColumn(18));
+  p.cz_error = get_real(s.getColumn(19));
+  p.error_method = s.getColumn(20).getString();
   return p;
 }
 

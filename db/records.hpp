@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -146,6 +147,13 @@ struct PredictionRecord {
   double gap_over_d = 0;
   double pitch_rad = 0;
   double cs = 0, cm = 0, cx = 0, cy = 0, cz = 0;
+  // The discretization error of each, in its units; NaN = missing (not estimated, or stored
+  // by a program before schema 4). error_method says how it was estimated, or why it is missing.
+  double cs_error = std::numeric_limits<double>::quiet_NaN();
+  double cm_error = std::numeric_limits<double>::quiet_NaN();
+  double cx_error = std::numeric_limits<double>::quiet_NaN();
+  double cz_error = std::numeric_limits<double>::quiet_NaN();
+  std::string error_method;
   std::string added_mass_json;
   double solve_seconds = 0;     // wall-clock time of the solution
   std::string timing_json;      // per-step timings, if any

@@ -9,7 +9,8 @@ namespace tl::db {
 //   1  vehicles, calibrations, correction fits, runs, points with their one reduction inline
 //   2  reductions in their own table, several per point (reprocessing), one of them current
 //   3  BIEM predictions, looked up by vehicle hash, panels, gap/D and pitch
-inline constexpr int kSchemaVersion = 3;
+//   4  each prediction's discretization error (Cs, Cm, Cx, Cz; NULL = missing) and how it was had
+inline constexpr int kSchemaVersion = 4;
 
 // Creates the version-1 tables in an empty database and stamps it as a TunnelLab database of
 // version 1 (application_id, meta rows, user_version = 1). A new database is made by this and

@@ -161,7 +161,8 @@ Id Store::add_prediction(PredictionRecord p) {
         sql,
         "INSERT INTO predictions (vehicle_sha256, panels_nt, panels_nx, gap_over_d, "
         "pitch_rad, cs, cm, cx, cy, cz, added_mass_json, solve_seconds, timing_json, "
-        "program_version, created_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "program_version, created_utc, cs_error, cm_error, cx_error, cz_error, error_method) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     s.bind(1, p.vehicle_sha256);
     s.bind(2, p.panels_nt);
     s.bind(3, p.panels_nx);
@@ -172,6 +173,9 @@ Id Store::add_prediction(PredictionRecord p) {
     s.bind(13, p.timing_json.empty() ? "{}" : p.timing_json);
     s.bind(14, p.program_version);
     s.bind(15, or_now(p.created_utc));
+    k = 16;
+    for (double v : {p.cs_error, p.cm_error, p.cx_error, p.cz_error}) bind_real(s, k++, v);
+    s.bind(20, p.error_method);
     s.exec();
     return sql.getLastInsertRowid();
   });

@@ -3,6 +3,7 @@
 #include <SQLiteCpp/Statement.h>
 #include <SQLiteCpp/Transaction.h>
 #include <gmock/gmock.h>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "common/error.hpp"
@@ -165,7 +166,7 @@ TEST(Migrations, Version1DatabaseWithDataMigratesToCurrentIntact) {
                 .execAndGet("SELECT group_concat(version) FROM "
                             "(SELECT version FROM schema_history ORDER BY 1)")
                 .getString(),
-            "1,2,3");
+            "1,2,3,4");
   const auto report = store.database().check();
   EXPECT_EQ(report.integrity, "ok");
   EXPECT_TRUE(report.foreign_key_problems.empty());
@@ -204,6 +205,54 @@ TEST(Migrations, Version2DatabaseWithSeveralReductionsMigratesToCurrentIntact) {
   prediction.panels_nt = 8;
   prediction.panels_nx = 20;
   EXPECT_GT(store.add_prediction(prediction), 0);
+  EXPECT_EQ(store.database().check().integrity, "ok");
+}
+
+TEST(Migrations, Version3PredictionsOpenWithTheirErrorMissingAndNothingLost) {
+  TempDir dir;
+  const auto file = dir / "v3.tldb";
+  {
+    SQLite::Database db(file.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    db.exec("PRAGMA foreign_keys = ON");
+    create_schema_v1(db, "0.0.1");
+    fill_v1(db);
+    migrate(db, file, 3);
+    ASSERT_EQ(db.execAndGet("PRAGMA user_version").getInt(), 3);
+    // A prediction as version 3 stored it: coefficients, no error.
+    db.exec(R"sql(INSERT INTO predictions (vehicle_sha256, panels_nt, panels_nx, gap_over_d,
+                    pitch_rad, cs, cm, cx, cy, cz, added_mass_json, solve_seconds, timing_json,
+                    program_version, created_utc)
+                  VALUES ('0000000000000000000000000000000000000000000000000000000000000000',
+                    15, 60, 0.2, 0.0, 0.1485, -0.0123, 0.002, 0.0, -0.1485, '[[1]]', 0.5, '{}',
+                    '0.3.0', '2025-03-01T00:00:00.000Z'))sql");
+  }
+  Store store(file);
+  EXPECT_EQ(store.database().schema_version(), current_schema_version());
+  const PredictionKey key{std::string(64, '0'), 15, 60, 0.2, 0.0, ""};
+  const auto old = store.find_prediction(key);
+  ASSERT_TRUE(old);
+  EXPECT_EQ(old->cs, 0.1485);  // every value as stored
+  EXPECT_EQ(old->cm, -0.0123);
+  EXPECT_EQ(old->added_mass_json, "[[1]]");
+  EXPECT_EQ(old->program_version, "0.3.0");
+  // The error was never estimated: missing, not zero.
+  for (double e : {old->cs_error, old->cm_error, old->cx_error, old->cz_error})
+    EXPECT_TRUE(std::isnan(e));
+  EXPECT_EQ(old->error_method, "");
+  // A new prediction keeps its errors, and a missing one stays missing.
+  PredictionRecord fresh = *old;
+  fresh.panels_nt = 24;
+  fresh.cs_error = 0.0012;
+  fresh.cm_error = 0.0003;
+  fresh.error_method = "3 meshes 24x60, 16x40, 10x26";
+  fresh.program_version.clear();
+  store.add_prediction(fresh);
+  const auto back = store.find_prediction({std::string(64, '0'), 24, 60, 0.2, 0.0, ""});
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->cs_error, 0.0012);
+  EXPECT_EQ(back->cm_error, 0.0003);
+  EXPECT_TRUE(std::isnan(back->cx_error));
+  EXPECT_EQ(back->error_method, "3 meshes 24x60, 16x40, 10x26");
   EXPECT_EQ(store.database().check().integrity, "ok");
 }
 
