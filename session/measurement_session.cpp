@@ -3,6 +3,7 @@
 // reading; each point acquired, reduced and stored in its own transaction; then the curves.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "calibration/reduction.hpp"
 #include "common/error.hpp"
@@ -191,6 +192,9 @@ class MeasurementRun {
       p.gap_over_d = gap_over_d;
       p.pitch = pitch;
       p.coefficients = {stored->cs, stored->cx, stored->cy, stored->cz, stored->cm};
+      p.error = {stored->cs_error, stored->cx_error, std::numeric_limits<double>::quiet_NaN(),
+                 stored->cz_error, stored->cm_error};
+      p.error_method = stored->error_method;
       p.per_q = predictor_.per_q_from(p.coefficients);
       p.wall_height = predictor_.wall_height(gap_over_d, pitch);
       return p;
@@ -330,10 +334,41 @@ class MeasurementRun {
 
 }  // namespace
 
+// The run's predictor: at the script's (or the file's) panel count, or, when the script asks for
+// an accuracy, at the count that meets it at the configuration nearest the wall (where the error
+// is largest), for every configuration alike so that the run's predictions share one mesh.
+Predictor run_predictor(const SessionContext& ctx, const model::Vehicle& vehicle,
+                        const RunScript& script, const Predictor& planned) {
+  if (!script.accuracy || script.points.empty()) return planned;
+  const PointPlan& nearest = *std::min_element(
+      script.points.begin(), script.points.end(), [](const PointPlan& a, const PointPlan& b) {
+        return a.gap_over_d != b.gap_over_d ? a.gap_over_d < b.gap_over_d
+                                            : std::abs(a.pitch_deg) > std::abs(b.pitch_deg);
+      });
+  const model::AccuracyChoice choice =
+      planned.mesh_for_accuracy(*script.accuracy, nearest.gap_over_d,
+                                nearest.pitch_deg * units::kRadiansPerDegree,
+                                script.accuracy_source);
+  const model::PanelCount chosen = choice.result.meshes.front();
+  std::string tried;
+  for (const model::PanelCount& c : choice.tried) {
+    tried.append(tried.empty() ? "" : ", ");
+    tried.append(std::to_string(c.around) + "x" + std::to_string(c.along));
+  }
+  ctx.observer.say("accuracy " + model::accuracy_text(*script.accuracy) + ": " +
+                   std::to_string(chosen.around) + "x" + std::to_string(chosen.along) +
+                   " panels, chosen at gap/D " + format_fixed(nearest.gap_over_d, 3) +
+                   ", pitch " + format_fixed(nearest.pitch_deg, 1) + " deg (tried " + tried +
+                   "; Cs " + format_pm(choice.result.finest.coefficients.cs,
+                                       choice.result.cs.error.value_or(0.0)) + ")");
+  return Predictor(vehicle, chosen.around, chosen.along);
+}
+
 Outcome run_measurement(SessionContext& ctx, const RunScript& planned) {
   const model::Vehicle vehicle = model::load_vehicle(planned.vehicle.string());
-  const Predictor predictor(vehicle, planned.panels_nt, planned.panels_nx);
-  const RunScript script = with_gaps(planned, predictor, ctx.header.file);
+  const Predictor as_planned(vehicle, planned.panels_nt, planned.panels_nx);
+  const RunScript script = with_gaps(planned, as_planned, ctx.header.file);
+  const Predictor predictor = run_predictor(ctx, vehicle, script, as_planned);
   RunReferences refs = resolve_references(ctx, script);
 
   // Stored only now: a script refused for its calibration or fit leaves the database unchanged.

@@ -6,6 +6,7 @@
 #include "common/coefficients.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/placement.hpp"
+#include "model/prediction/discretization_error.hpp"
 #include "model/prediction/prediction.hpp"
 
 namespace tl::session {
@@ -45,23 +46,63 @@ Load6 Predictor::per_q_from(const model::Coefficients& c) const {
   return load_per_q(c, ref.frontal_area, ref.length);
 }
 
-PredictedLoads Predictor::predict(double gap_over_d, double pitch) const {
+namespace {
+
+// Coefficients do not depend on U or ρ; solve at the file's values (or 1 m/s, 1000 kg/m³).
+model::Flow session_flow(const model::Vehicle& vehicle) {
+  model::Flow flow;
+  flow.velocity = Eigen::Vector3d(vehicle.speed().value_or(1.0), 0.0, 0.0);
+  flow.density = vehicle.density.value_or(1000.0);
+  return flow;
+}
+
+double error_or_nan(const model::ErrorEstimate& e) {
+  return e.error.value_or(std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace
+
+model::MeshForCount Predictor::meshes_at(double gap_over_d, double pitch) const {
   model::Vehicle placed = vehicle_;
   placed.placement = {};
   placed.placement.gap_over_d = gap_over_d;
   placed.placement.pitch = pitch;
-  const model::Mesh mesh = model::panelize(placed, profile_);
+  return [this, placed](model::PanelCount c) {
+    model::Vehicle v = placed;
+    v.nt = c.around;
+    v.nx = c.along;
+    return model::panelize(v, profile_);
+  };
+}
 
-  // Coefficients do not depend on U or ρ; solve at the file's values (or 1 m/s, 1000 kg/m³).
-  model::Flow flow;
-  const double U = vehicle_.speed().value_or(1.0);
-  flow.velocity = Eigen::Vector3d(U, 0.0, 0.0);
-  flow.density = vehicle_.density.value_or(1000.0);
+model::AccuracyChoice Predictor::mesh_for_accuracy(double accuracy, double gap_over_d, double pitch,
+                                                   const model::AccuracySource& where) const {
   model::PredictOptions options;
   options.reference = reference();
-  const model::Prediction p = model::predict(mesh, flow, options);
+  return model::predict_to_accuracy(meshes_at(gap_over_d, pitch), {vehicle_.nt, vehicle_.nx},
+                                    accuracy, session_flow(vehicle_), options, where);
+}
+
+PredictedLoads Predictor::predict(double gap_over_d, double pitch) const {
+  const model::Flow flow = session_flow(vehicle_);
+  const double U = flow.velocity.norm();
+  model::PredictOptions options;
+  options.reference = reference();
+  const model::MeshForCount mesh_for = meshes_at(gap_over_d, pitch);
+  const model::PredictionWithError estimated =
+      model::predict_with_error(mesh_for, {vehicle_.nt, vehicle_.nx}, flow, options);
+  const model::Prediction& p = estimated.finest;
+  const model::Mesh mesh = mesh_for({vehicle_.nt, vehicle_.nx});
 
   PredictedLoads out;
+  out.error = {error_or_nan(estimated.cs), error_or_nan(estimated.cx),
+               std::numeric_limits<double>::quiet_NaN(), error_or_nan(estimated.cz),
+               error_or_nan(estimated.cm)};
+  out.error_method = estimated.method;
+  if (!estimated.cs.why.empty()) {
+    out.error_method.append(": ");
+    out.error_method.append(estimated.cs.why);
+  }
   out.gap_over_d = gap_over_d;
   out.pitch = pitch;
   out.wall_height = *mesh.wall_height();

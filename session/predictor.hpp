@@ -1,13 +1,16 @@
 // The BIEM prediction of one vehicle at a gap/D and pitch, computed once per configuration.
 #pragma once
 
+#include <limits>
 #include <map>
+#include <string>
 #include <optional>
 #include <utility>
 #include <vector>
 
 #include "common/load.hpp"
 #include "model/biem/coefficients.hpp"
+#include "model/prediction/accuracy.hpp"
 #include "model/geometry/profile.hpp"
 #include "model/geometry/vehicle.hpp"
 
@@ -20,11 +23,20 @@ struct PredictedLoads {
   double pitch = 0.0;        // rad
   double wall_height = 0.0;  // m: the h that gives this gap at this pitch
   model::Coefficients coefficients;
+  // The discretization error of each coefficient, in its units (model/prediction/
+  // discretization_error.hpp); NaN = missing (Cy is never estimated: zero by symmetry).
+  model::Coefficients error = missing_errors();
+  std::string error_method;  // the meshes compared, or why the errors are missing
   Load6 per_q = Load6::Zero();
   Matrix6 added_mass = Matrix6::Zero();  // kg, kg·m, kg·m², at the file's (or unit) density
   double residual = 0.0;
   double assemble_s = 0.0, solve_s = 0.0, post_s = 0.0;
   int panels_nt = 0, panels_nx = 0;
+
+  static model::Coefficients missing_errors() {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan, nan, nan};
+  }
 };
 
 // Holds the vehicle and its outline (fitted once), and predicts configurations on demand.
@@ -41,14 +53,23 @@ class Predictor {
   double wall_height(double gap_over_d, double pitch) const;
   double gap_over_d(double wall_height, double pitch) const;
 
-  // Solves the configuration (no caching here: the session caches in the store).
+  // Solves the configuration with its discretization error (no caching here: the session
+  // caches in the store).
   PredictedLoads predict(double gap_over_d, double pitch) const;
+
+  // The panel count that meets `accuracy` at this configuration (model::predict_to_accuracy,
+  // from the vehicle's own count up); refused as it refuses, at `where`.
+  model::AccuracyChoice mesh_for_accuracy(double accuracy, double gap_over_d, double pitch,
+                                          const model::AccuracySource& where) const;
 
   // The load per q rebuilt from coefficients (a prediction read back from the store): the
   // bodies TunnelLab panels are symmetric about y = 0, so Mx = Mz = 0 there.
   Load6 per_q_from(const model::Coefficients& c) const;
 
  private:
+  // The placed meshes of one configuration at any panel count (the nested meshes' maker).
+  model::MeshForCount meshes_at(double gap_over_d, double pitch) const;
+
   model::Vehicle vehicle_;
   model::Profile profile_;
 };

@@ -193,6 +193,11 @@ db::PredictionRecord prediction_record(const PredictedLoads& p, const std::strin
   r.cx = p.coefficients.cx;
   r.cy = p.coefficients.cy;
   r.cz = p.coefficients.cz;
+  r.cs_error = p.error.cs;
+  r.cm_error = p.error.cm;
+  r.cx_error = p.error.cx;
+  r.cz_error = p.error.cz;
+  r.error_method = p.error_method;
   nlohmann::json am = nlohmann::json::array();
   for (int i = 0; i < 6; ++i) {
     nlohmann::json row = nlohmann::json::array();

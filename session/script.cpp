@@ -194,6 +194,10 @@ RunScript parse_run(TomlTable& top, const TomlTable& s, const std::filesystem::p
     body.panels_nt = count.around;
     body.panels_nx = count.along;
   }
+  if (auto a = r->optional<std::string>("accuracy")) {
+    body.accuracy_source = {name, r->line("accuracy"), r->field("accuracy")};
+    body.accuracy = model::parse_accuracy(*a, body.accuracy_source);
+  }
   body.manometer_h0 = r->optional<double>("manometer_h0");
   body.prediction_curve = r->get_or<int>("prediction_curve", body.prediction_curve);
   if (body.prediction_curve < 0 || body.prediction_curve > 200)

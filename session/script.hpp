@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "model/prediction/accuracy.hpp"
 #include "session/rig.hpp"
 
 namespace tl::session {
@@ -68,6 +69,10 @@ struct RunScript {
   StoredRef calibration;
   StoredRef deflection_fit;
   int panels_nt = 0, panels_nx = 0;    // 0 = the vehicle file's own counts
+  // `accuracy = "0.5%"`: the panel count is chosen to meet it (from panels, or the file's, up)
+  // at the run's configuration nearest the wall, and used for the whole run.
+  std::optional<double> accuracy;
+  model::AccuracySource accuracy_source;  // where it was written, for a refusal
   std::optional<double> manometer_h0;  // at rest, manometer units (real hardware)
   std::vector<PointPlan> points;       // in the order they are taken
   // Extra BIEM predictions per pitch angle, between its smallest and largest measured gap/D,

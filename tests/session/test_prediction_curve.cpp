@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "session/predictor.hpp"
 #include "session/session.hpp"
@@ -73,6 +74,44 @@ TEST_F(PredictionCurve, ARunStoresTheCurveOfEachPitchBetweenItsMeasuredGaps) {
   bool announced = false;
   for (const auto& m : said) announced |= m.find("prediction curve at pitch 10.0 deg: 3") == 0;
   EXPECT_TRUE(announced) << "the session did not say what it computed";
+}
+
+TEST_F(PredictionCurve, AnAccuracyChoosesOneMeshForTheRunAndEachPredictionKeepsItsError) {
+  auto cal = calibration_script();
+  auto run = run_script(
+      "speed = 20\ndeflection_fit = \"none\"\ngap_over_d = [0.3, 0.8]\nprediction_curve = 0\n"
+      "accuracy = \"30%\"\n");
+  db::Store store = open_store();
+  daq::MockTunnel mock(session::consistent_mock_config(run.header.mock, run.header.rig));
+  session::Session({store, mock, &mock}, cal.header, {})
+      .calibrate(std::get<session::CalibrationScript>(cal.body));
+  std::vector<std::string> said;
+  session::Observer obs;
+  obs.message = [&](const std::string& m) { said.push_back(m); };
+  const auto out =
+      session::Session({store, mock, &mock}, run.header, obs).measure(std::get<session::RunScript>(run.body));
+  ASSERT_TRUE(out.complete);
+  // The vehicle's 10x20 is too coarse for two coarser meshes; the choice is made at the gap
+  // nearest the wall and said.
+  std::string choice;
+  for (const auto& m : said)
+    if (m.rfind("accuracy 30 %: ", 0) == 0) choice = m;
+  ASSERT_FALSE(choice.empty()) << "the session did not say which mesh it chose";
+  EXPECT_NE(choice.find("chosen at gap/D 0.300"), std::string::npos) << choice;
+  int nt = 0, nx = 0;
+  ASSERT_EQ(std::sscanf(choice.c_str(), "accuracy 30 %%: %dx%d", &nt, &nx), 2) << choice;
+  EXPECT_GE(nt, 18);
+  db::Reader reader(dir / "t.db");
+  const auto vehicle = reader.vehicle(reader.run(out.id)->vehicle_id);
+  const auto stored = reader.predictions(vehicle->geometry_sha256, nt, nx);
+  ASSERT_EQ(stored.size(), 2u);  // both configurations at the one chosen mesh
+  for (const auto& p : stored) {
+    ASSERT_TRUE(std::isfinite(p.cs_error)) << p.error_method;
+    EXPECT_GT(p.cs_error, 0.0);
+    EXPECT_NE(p.error_method.find("3 meshes"), std::string::npos) << p.error_method;
+  }
+  // Met where it was chosen; farther from the wall the error is smaller still.
+  EXPECT_LE(stored[0].cs_error, 0.30 * stored[0].cs);
 }
 
 TEST_F(PredictionCurve, ZeroMeansNoneAndANegativeCountIsRefusedWithItsLine) {

@@ -79,6 +79,23 @@ TEST(SessionScript, BadValuesAreExplained) {
             std::string::npos);
 }
 
+TEST(SessionScript, AnAccuracyIsAPercentageAndABadOneNamesItsLine) {
+  std::string text = kRun;
+  text.replace(text.find("panels = \"12x40\""), 16, "accuracy = \"0.5%\"");
+  const auto s = parse_session_script(text, "/lab/s.toml");
+  const auto& run = std::get<tl::session::RunScript>(s.body);
+  ASSERT_TRUE(run.accuracy);
+  EXPECT_DOUBLE_EQ(*run.accuracy, 0.005);
+  EXPECT_EQ(run.accuracy_source.line, 8);
+  for (const char* bad : {"0.5", "-1%", "abc"}) {
+    std::string wrong = text;
+    wrong.replace(wrong.find("0.5%"), 4, bad);
+    const std::string msg = error_of(wrong);
+    EXPECT_NE(msg.find("s.toml:8: run.accuracy: "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("expected a percentage"), std::string::npos) << msg;
+  }
+}
+
 TEST(SessionScript, TheRigIsReadInItsUnits) {
   auto s = parse_session_script(R"([session]
 kind = "tare"
