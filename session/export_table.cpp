@@ -51,6 +51,8 @@ std::vector<ExportRow> export_rows(db::Store& store, std::optional<db::Id> run_i
         if (auto pred = store.find_prediction(key)) {
           row.cs_pred = pred->cs;
           row.cm_pred = pred->cm;
+          if (std::isfinite(pred->cs_error)) row.cs_pred_error = pred->cs_error;
+          if (std::isfinite(pred->cm_error)) row.cm_pred_error = pred->cm_error;
         }
       }
       rows.push_back(row);
@@ -74,7 +76,8 @@ std::string speed_column(const SpeedUnit& unit) {
 
 void write_csv(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::ostream& out) {
   out << "run,point,pitch_deg,gap_over_d," << speed_column(unit)
-      << ",Cs,u_Cs,Cm,u_Cm,Cx,Cz,Cs_pred,Cm_pred,calibration,run_status\n";
+      << ",Cs,u_Cs,Cm,u_Cm,Cx,Cz,Cs_pred,Cs_pred_error,Cm_pred,Cm_pred_error,calibration,"
+         "run_status\n";
   auto opt = [&](const std::optional<double>& v) {
     if (v) out << shortest(*v);
   };
@@ -83,10 +86,10 @@ void write_csv(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::o
     for (double v : {r.pitch_deg, r.gap_over_d, r.speed_mps / unit.to_mps, r.cs, r.u_cs, r.cm,
                      r.u_cm, r.cx, r.cz})
       out << ',' << shortest(v);
-    out << ',';
-    opt(r.cs_pred);
-    out << ',';
-    opt(r.cm_pred);
+    for (const auto* v : {&r.cs_pred, &r.cs_pred_error, &r.cm_pred, &r.cm_pred_error}) {
+      out << ',';
+      opt(*v);
+    }
     out << ',';
     if (r.calibration) out << *r.calibration;
     out << ',' << r.run_status << '\n';
@@ -101,9 +104,11 @@ void write_json(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::
       {"speed", unit.name},
       {"coefficients",
        "Cs = F_wall/(q S), Cx = Fx/(q S), Cz = Fz/(q S), Cm = My/(q S L), q = rho U^2/2"}};
-  j["columns"] = {"run", "point",   "pitch_deg", "gap_over_d",  "speed",
-                  "Cs",  "u_Cs",    "Cm",        "u_Cm",        "Cx",
-                  "Cz",  "Cs_pred", "Cm_pred",   "calibration", "run_status"};
+  j["units"]["Cs_pred_error"] = "the prediction's discretization error, in Cs (likewise Cm)";
+  j["columns"] = {"run",           "point",   "pitch_deg",     "gap_over_d",  "speed",
+                  "Cs",            "u_Cs",    "Cm",            "u_Cm",        "Cx",
+                  "Cz",            "Cs_pred", "Cs_pred_error", "Cm_pred",     "Cm_pred_error",
+                  "calibration",   "run_status"};
   nlohmann::json list = nlohmann::json::array();
   auto opt = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   for (const auto& r : rows)
@@ -119,7 +124,9 @@ void write_json(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::
                     {"Cx", r.cx},
                     {"Cz", r.cz},
                     {"Cs_pred", opt(r.cs_pred)},
+                    {"Cs_pred_error", opt(r.cs_pred_error)},
                     {"Cm_pred", opt(r.cm_pred)},
+                    {"Cm_pred_error", opt(r.cm_pred_error)},
                     {"calibration", opt(r.calibration)},
                     {"run_status", r.run_status}});
   j["rows"] = list;

@@ -20,6 +20,9 @@ struct ExportRow {
   double pitch_deg = 0.0, gap_over_d = 0.0, speed_mps = 0.0;
   double cs = 0.0, u_cs = 0.0, cm = 0.0, u_cm = 0.0, cx = 0.0, cz = 0.0;
   std::optional<double> cs_pred, cm_pred;
+  // The predictions' discretization errors (coefficient units); missing when the prediction is,
+  // or was stored without one (schema < 4, or a mesh too coarse to estimate).
+  std::optional<double> cs_pred_error, cm_pred_error;
   std::optional<db::Id> calibration;
   std::string run_status;  // open, complete or aborted: an exported table says which
 };
@@ -29,9 +32,10 @@ struct ExportRow {
 std::vector<ExportRow> export_rows(db::Store& store, std::optional<db::Id> run);
 
 // CSV with a header whose names carry the units: speed_ft_s (or the given unit), pitch_deg.
-// Empty cells where a prediction is missing. Numbers at full double precision.
+// Empty cells where a prediction or its error is missing. Numbers at full double precision.
 void write_csv(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::ostream& out);
-// {"units": {...}, "columns": [...], "rows": [{...}, ...]} with null for a missing prediction.
+// {"units": {...}, "columns": [...], "rows": [{...}, ...]} with null for a missing prediction
+// or error.
 void write_json(const std::vector<ExportRow>& rows, const SpeedUnit& unit, std::ostream& out);
 
 }  // namespace tl::session

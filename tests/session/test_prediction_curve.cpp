@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
+#include "common/number_format.hpp"
+#include "session/export_table.hpp"
 #include "session/predictor.hpp"
 #include "session/session.hpp"
 #include "common/error.hpp"
@@ -70,6 +73,10 @@ TEST_F(PredictionCurve, ARunStoresTheCurveOfEachPitchBetweenItsMeasuredGaps) {
     const auto fresh = predictor.predict(p.gap_over_d, p.pitch_rad);
     EXPECT_EQ(p.cs, fresh.coefficients.cs) << i;
     EXPECT_EQ(p.cm, fresh.coefficients.cm) << i;
+    // 10x20 has no room for two coarser meshes of 8 around: the error is missing, and the
+    // stored method says why, never a number made up.
+    EXPECT_TRUE(std::isnan(p.cs_error)) << i;
+    EXPECT_NE(p.error_method.find("below the 8x8"), std::string::npos) << p.error_method;
   }
   bool announced = false;
   for (const auto& m : said) announced |= m.find("prediction curve at pitch 10.0 deg: 3") == 0;
@@ -112,6 +119,24 @@ TEST_F(PredictionCurve, AnAccuracyChoosesOneMeshForTheRunAndEachPredictionKeepsI
   }
   // Met where it was chosen; farther from the wall the error is smaller still.
   EXPECT_LE(stored[0].cs_error, 0.30 * stored[0].cs);
+
+  // The export carries each prediction's error beside it, read from the store.
+  const auto rows = session::export_rows(store, out.id);
+  ASSERT_FALSE(rows.empty());
+  for (const auto& row : rows) {
+    ASSERT_TRUE(row.cs_pred_error) << "point " << row.point;
+    const auto& p = std::abs(row.gap_over_d - stored[0].gap_over_d) < 1e-9 ? stored[0] : stored[1];
+    EXPECT_EQ(*row.cs_pred_error, p.cs_error);
+    EXPECT_EQ(*row.cs_pred, p.cs);
+  }
+  std::ostringstream csv;
+  session::write_csv(rows, session::SpeedUnit{}, csv);
+  const std::string text = csv.str();
+  EXPECT_NE(text.find(",Cs_pred,Cs_pred_error,Cm_pred,Cm_pred_error,"), std::string::npos) << text;
+  EXPECT_NE(text.find(format_round_trip(*rows[0].cs_pred) + "," +
+                      format_round_trip(*rows[0].cs_pred_error) + ","),
+            std::string::npos)
+      << text;
 }
 
 TEST_F(PredictionCurve, ZeroMeansNoneAndANegativeCountIsRefusedWithItsLine) {
