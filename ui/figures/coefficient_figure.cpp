@@ -54,11 +54,16 @@ FigureRanges figure_ranges(const CoefficientFigure& figure) {
       y.add(p.y - k * p.u);
       y.add(p.y + k * p.u);
     }
-  for (const auto& s : figure.predicted)
+  for (const auto& s : figure.predicted) {
     for (const auto& p : s.points) {
       x.add(p.x);
       y.add(p.y);
     }
+    for (const BandSample& b : prediction_band(s)) {
+      y.add(b.lo);
+      y.add(b.hi);
+    }
+  }
   FigureRanges r;
   // gap/D starts at the wall: showing 0 tells how close the closest point was.
   r.x = pad(x, true, 0.0, 1.0);
@@ -136,7 +141,27 @@ void validate(const CoefficientFigure& figure) {
       const auto& p = s.points[i];
       if (!std::isfinite(p.x) || !std::isfinite(p.y))
         throw InputError("", 0, where(s.label, i), "gap/D and coefficient must be finite numbers");
+      if (!std::isnan(p.error) && !(std::isfinite(p.error) && p.error >= 0))
+        throw InputError("", 0, where(s.label, i),
+                         "the discretization error must be a finite number >= 0 (or missing)");
     }
+}
+
+std::vector<BandSample> prediction_band(const PredictedSeries& series) {
+  std::vector<BandSample> band;
+  for (const auto& p : series.points)
+    if (std::isfinite(p.error)) band.push_back({p.x, p.y - p.error, p.y + p.error});
+  std::stable_sort(band.begin(), band.end(), [](auto& a, auto& b) { return a.x < b.x; });
+  return band;
+}
+
+std::string predicted_legend(const PredictedSeries& series) {
+  const std::size_t with = prediction_band(series).size();
+  if (with == 0) return series.label;
+  std::string s = series.label;
+  s.append(with == series.points.size() ? ", band: \u00b1 discretization error"
+                                        : ", band: \u00b1 discretization error where estimated");
+  return s;
 }
 
 }  // namespace tl::ui

@@ -2,6 +2,7 @@
 // curves.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,10 +15,13 @@ struct MeasuredPoint {
   double u = 0.0;  // standard uncertainty of y (>= 0)
 };
 
-// One predicted coefficient at one gap/D.
+// One predicted coefficient at one gap/D, with its discretization error.
 struct CurvePoint {
   double x = 0.0;
   double y = 0.0;
+  // The estimated discretization error of y (>= 0; model/prediction/discretization_error.hpp),
+  // drawn as a band y ± error around the curve; NaN where it is missing (no band there).
+  double error = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Measurements of one run or one pitch angle, drawn as symbols with error bars.
@@ -27,7 +31,8 @@ struct MeasuredSeries {
   int colour = -1;  // index into the figure palette; -1: the series' position among all series
 };
 
-// A prediction (the BIEM potential-flow code), drawn as a line through its points in x order.
+// A prediction (the BIEM potential-flow code), drawn as a line through its points in x order,
+// within the band of its discretization error where the points have one.
 struct PredictedSeries {
   std::string label;  // legend text, e.g. "potential flow (BIEM, 1200 panels)"
   std::vector<CurvePoint> points;
@@ -75,8 +80,18 @@ LegendCorner best_legend_corner(const CoefficientFigure& figure, AxisRange x, Ax
 // The legend text of a measured series, which states the error-bar convention.
 std::string measured_legend(const CoefficientFigure& figure, const MeasuredSeries& series);
 
+// The band of a predicted series: (x, y − error, y + error) of each point that has an error,
+// in x order. Empty when no point has one.
+struct BandSample {
+  double x, lo, hi;
+};
+std::vector<BandSample> prediction_band(const PredictedSeries& series);
+
+// The legend text of a predicted series, which says when a band is drawn and what it is.
+std::string predicted_legend(const PredictedSeries& series);
+
 // Throws tl::InputError naming the series and the point when a value is not finite or an
-// uncertainty is negative: a figure must never silently drop or misdraw a point.
+// uncertainty or error is negative: a figure must never silently drop or misdraw a point.
 void validate(const CoefficientFigure& figure);
 
 }  // namespace tl::ui

@@ -96,7 +96,8 @@ std::vector<RunFigure> run_figures(const RunFigureInput& input) {
       pred.label = input.prediction_label;
       for (const auto& q : input.predictions)
         if (same_pitch(setting(q.pitch_deg), pitch))
-          pred.points.push_back({q.gap_over_d, c == Coefficient::Cs ? q.cs : q.cm});
+          pred.points.push_back(c == Coefficient::Cs ? CurvePoint{q.gap_over_d, q.cs, q.cs_error}
+                                                     : CurvePoint{q.gap_over_d, q.cm, q.cm_error});
       rf.has_prediction = !pred.points.empty();
       if (rf.has_prediction) {
         // The colour after the measured series': vermillion beside a single blue series.

@@ -25,6 +25,9 @@ struct RunPrediction {
   double gap_over_d = 0.0;
   double cs = 0.0;
   double cm = 0.0;
+  // Their discretization errors; NaN = missing (stored without one).
+  double cs_error = std::numeric_limits<double>::quiet_NaN();
+  double cm_error = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Everything the figures of a run say.

@@ -86,7 +86,7 @@ void add_predictions(db::Reader& reader, const std::optional<db::VehicleRecord>&
     for (const auto& r : ranges)
       if (std::abs(r.pitch_deg - pitch_deg) <= kPitchToleranceDeg &&
           p.gap_over_d >= r.lo - kGapTolerance && p.gap_over_d <= r.hi + kGapTolerance) {
-        in.predictions.push_back({pitch_deg, p.gap_over_d, p.cs, p.cm});
+        in.predictions.push_back({pitch_deg, p.gap_over_d, p.cs, p.cm, p.cs_error, p.cm_error});
         break;
       }
   }

@@ -194,7 +194,7 @@ void CoefficientPlot::set_figure(const CoefficientFigure& figure) {
         ++entries;
       }
       for (const auto& pr : figure.predicted) {
-        text_w = std::max(text_w, fm.horizontalAdvance(qs(pr.label)));
+        text_w = std::max(text_w, fm.horizontalAdvance(qs(predicted_legend(pr))));
         ++entries;
       }
       // Icon (24 px), item spacing and margins, the border distance (8 px) and a little air.
@@ -271,7 +271,24 @@ void CoefficientPlot::set_figure(const CoefficientFigure& figure) {
     std::stable_sort(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.x < b.x; });
     QVector<QPointF> samples;
     for (const auto& p : pts) samples.push_back({p.x, p.y});
-    auto* curve = new QwtPlotCurve(qs(s.label));
+    // The discretization-error band under its line: a light tube of the curve's colour.
+    QVector<QwtIntervalSample> band;
+    for (const BandSample& b : prediction_band(s)) band.push_back(QwtIntervalSample(b.x, b.lo, b.hi));
+    if (!band.isEmpty()) {
+      QColor fill = predicted_colour(figure, i);
+      fill.setAlpha(60);
+      auto* tube = new QwtPlotIntervalCurve(qs(s.label + " discretization error"));
+      tube->setStyle(QwtPlotIntervalCurve::Tube);
+      tube->setOrientation(Qt::Vertical);
+      tube->setBrush(fill);
+      tube->setPen(QPen(Qt::NoPen));
+      tube->setItemAttribute(QwtPlotItem::Legend, false);
+      tube->setRenderHint(QwtPlotItem::RenderAntialiased);
+      tube->setSamples(band);
+      tube->setZ(5);
+      tube->attach(this);
+    }
+    auto* curve = new QwtPlotCurve(qs(predicted_legend(s)));
     curve->setStyle(QwtPlotCurve::Lines);
     curve->setPen(predicted_colour(figure, i), 2.0, line_style(static_cast<int>(i)));
     curve->setRenderHint(QwtPlotItem::RenderAntialiased);

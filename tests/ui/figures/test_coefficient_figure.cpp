@@ -26,6 +26,39 @@ TEST(FigureRanges, ContainEveryErrorBarEndAndEveryCurvePoint) {
   EXPECT_GE(r.x.hi, 1.5);
 }
 
+TEST(FigureRanges, ContainThePredictionsErrorBand) {
+  CoefficientFigure f = one_series({{0.3, 0.50, 0.0}});
+  f.predicted.push_back({"pred", {{0.1, 0.9, 0.2}, {1.5, 0.1, 0.15}}, -1});
+  const auto r = figure_ranges(f);
+  EXPECT_GE(r.y.hi, 0.9 + 0.2);  // the band's top, not only the curve's
+  EXPECT_LE(r.y.lo, 0.1 - 0.15);
+}
+
+TEST(PredictionBand, IsTheCurvePlusAndMinusItsErrorInXOrderWhereThereIsOne) {
+  const PredictedSeries s{"BIEM", {{1.0, 0.2, 0.01}, {0.5, 0.4}, {0.2, 0.7, 0.03}}, -1};
+  const auto band = prediction_band(s);
+  ASSERT_EQ(band.size(), 2u);  // the middle point's error is missing
+  EXPECT_EQ(band[0].x, 0.2);
+  EXPECT_DOUBLE_EQ(band[0].lo, 0.67);
+  EXPECT_DOUBLE_EQ(band[0].hi, 0.73);
+  EXPECT_EQ(band[1].x, 1.0);
+  EXPECT_NE(predicted_legend(s).find("where estimated"), std::string::npos) << predicted_legend(s);
+  const PredictedSeries none{"BIEM", {{1.0, 0.2}}, -1};
+  EXPECT_TRUE(prediction_band(none).empty());
+  EXPECT_EQ(predicted_legend(none), "BIEM");  // no band, nothing said about one
+}
+
+TEST(PredictionBand, ANegativeErrorIsRefusedNamingThePoint) {
+  CoefficientFigure f;
+  f.predicted.push_back({"BIEM", {{0.5, 0.3, -0.01}}, -1});
+  try {
+    validate(f);
+    FAIL() << "a negative discretization error was drawn";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("discretization error"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FigureRanges, UseTheCoverageFactorForBarEnds) {
   CoefficientFigure f = one_series({{1.0, 1.0, 0.1}, {2.0, 2.0, 0.1}});
   f.coverage_factor = 3.0;

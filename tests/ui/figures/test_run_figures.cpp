@@ -1,6 +1,8 @@
 // A run's points become one Cs and one Cm figure per pitch angle, with the matching predictions.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <set>
 
 #include "common/error.hpp"
@@ -63,6 +65,22 @@ TEST(RunFigures, AttachThePredictionOfThePitchAndSayWhenThereIsNone) {
       const double want = f.coefficient == Coefficient::Cs ? 0.11 * 0.5 : -0.02;
       EXPECT_NEAR(f.figure.predicted[0].points[1].y, want, 1e-12);
     }
+  }
+}
+
+TEST(RunFigures, CarryEachPredictionsErrorIntoItsCurveAndLeaveAMissingOneMissing) {
+  RunFigureInput in = three_pitches();
+  in.predictions[1].cs_error = 0.004;  // pitch 0, gap/D 0.5
+  in.predictions[1].cm_error = 0.0007;
+  for (const auto& f : run_figures(in)) {
+    if (f.pitch_deg != 0.0) continue;
+    const auto& pts = f.figure.predicted.at(0).points;
+    ASSERT_EQ(pts.size(), 3u);
+    EXPECT_EQ(pts[1].error, f.coefficient == Coefficient::Cs ? 0.004 : 0.0007);
+    EXPECT_TRUE(std::isnan(pts[0].error));  // stored without an error: no band there
+    const auto band = prediction_band(f.figure.predicted[0]);
+    ASSERT_EQ(band.size(), 1u);
+    EXPECT_NEAR(band[0].hi - band[0].lo, 2 * pts[1].error, 1e-15);
   }
 }
 

@@ -115,6 +115,29 @@ TEST_F(FigureRender, DrawsThePredictionAsALineThroughItsPoints) {
   EXPECT_FALSE(near_colour(pixel(image_, geometry_.to_pixel(0.75, 0.50)), line));
 }
 
+TEST(FigureRenderBand, DrawsThePredictionsErrorAsATintedBandAroundItsLine) {
+  CoefficientFigure f = known_figure();
+  for (auto& p : f.predicted[0].points) p.error = 0.05;
+  FigureGeometry g;
+  const QImage image = render_image(f, FigureFormat{}, &g);
+  save_for_viewing(image, "band.png");
+  const QColor line = CoefficientPlot::predicted_colour(f, 0);
+  // The band's fill: the line's colour at alpha 60 over the white canvas.
+  const double a = 60.0 / 255.0;
+  const QColor tint(qRound(255 * (1 - a) + line.red() * a), qRound(255 * (1 - a) + line.green() * a),
+                    qRound(255 * (1 - a) + line.blue() * a));
+  // Midway between (0.5, 0.42) and (1.0, 0.18) the line is at 0.30: 0.03 above it lies inside
+  // the ±0.05 band, 0.08 above it outside (where the figure without a band is white too).
+  EXPECT_TRUE(near_colour(pixel(image, g.to_pixel(0.75, 0.33)), tint)) << "inside the band";
+  EXPECT_TRUE(near_colour(pixel(image, g.to_pixel(0.75, 0.27)), tint)) << "inside, below";
+  EXPECT_TRUE(near_colour(pixel(image, g.to_pixel(0.75, 0.38)), Qt::white)) << "outside the band";
+  EXPECT_TRUE(near_colour(pixel(image, g.to_pixel(0.75, 0.30)), line));  // the line on top
+  // Without errors there is no band at the same place.
+  FigureGeometry g0;
+  const QImage plain = render_image(known_figure(), FigureFormat{}, &g0);
+  EXPECT_TRUE(near_colour(pixel(plain, g0.to_pixel(0.75, 0.33)), Qt::white));
+}
+
 // Checked for every kind of figure the program makes: a footer of two lines shifted the y scale
 // 5 px away from the canvas (Qwt 6.1.4), and the points then read wrong against the ticks.
 void expect_scales_match_canvas(const FigureGeometry& g) {
