@@ -16,7 +16,9 @@
 #include "model/io/mesh_export.hpp"
 #include "model/geometry/panel_count.hpp"
 #include "model/geometry/profile.hpp"
+#include "model/prediction/discretization_error.hpp"
 #include "model/prediction/sweep.hpp"
+#include "model/prediction/sweep_error.hpp"
 #include "model/io/vehicle_file.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
 
@@ -29,6 +31,7 @@ struct SweepCli {
   std::string panels;
   std::string csv;
   std::string inp_units = "ft";
+  bool no_estimate = false;
 };
 
 // "0.1,0.2,0.5" or "0.1:0.5:0.1" (start:stop:step, stop included) or a mix of both.
@@ -90,26 +93,58 @@ void run_sweep(const SweepCli& o) {
   options.added_mass = false;
   const auto cases = sweep_grid(pitches, gaps);
   const bool tty = isatty(fileno(stderr));
-  const auto rows = sweep(cases, sweep_meshes(v, profile), flow_for(v), options,
-                          tty ? SweepProgress(progress_bar) : SweepProgress());
+  const SweepProgress progress = tty ? SweepProgress(progress_bar) : SweepProgress();
+  std::vector<SweepRowWithError> rows;
+  if (o.no_estimate) {
+    for (const SweepRow& r : sweep(cases, sweep_meshes(v, profile), flow_for(v), options, progress)) {
+      SweepRowWithError row{r, {}};
+      for (ErrorEstimate* e : {&row.error.cs, &row.error.cm, &row.error.cx, &row.error.cz})
+        e->why = "not estimated (--no-estimate)";
+      rows.push_back(row);
+    }
+  } else {
+    rows = sweep_with_error(cases, sweep_meshes_at_counts(v, profile), {v.nt, v.nx}, flow_for(v),
+                            options, progress);
+  }
 
+  // A missing error is an empty cell, never a made-up number.
+  auto cell = [](const ErrorEstimate& e) {
+    return e.error ? tl::format_significant(*e.error, 10) : std::string();
+  };
   std::ostringstream csv;
-  csv << "pitch_deg,gap_over_d,Cs,Cm,Cx,Cz,panels,seconds\n";
-  for (const SweepRow& r : rows) {
-    for (double v : {r.at.pitch_deg, r.at.gap_over_d, r.coefficients.cs, r.coefficients.cm,
-                     r.coefficients.cx, r.coefficients.cz})
-      csv << tl::format_significant(v, 10) << ',';
-    csv << r.panels << ',' << tl::format_fixed(r.seconds, 4) << '\n';
+  csv << "pitch_deg,gap_over_d,Cs,Cs_error,Cm,Cm_error,Cx,Cz,panels,seconds\n";
+  for (const SweepRowWithError& re : rows) {
+    const SweepRow& r = re.row;
+    csv << tl::format_significant(r.at.pitch_deg, 10) << ','
+        << tl::format_significant(r.at.gap_over_d, 10) << ','
+        << tl::format_significant(r.coefficients.cs, 10) << ',' << cell(re.error.cs) << ','
+        << tl::format_significant(r.coefficients.cm, 10) << ',' << cell(re.error.cm) << ','
+        << tl::format_significant(r.coefficients.cx, 10) << ','
+        << tl::format_significant(r.coefficients.cz, 10) << ',' << r.panels << ','
+        << tl::format_fixed(r.seconds, 4) << '\n';
   }
   if (!o.csv.empty()) tl::write_file_atomically(o.csv, csv.str());
 
   std::cout << v.name << "  [" << o.file << "]  BIEM sweep, " << rows.size() << " cases\n";
-  std::printf("  %9s %10s %11s %11s %11s %11s %7s %8s\n", "pitch deg", "gap/D", "Cs", "Cm", "Cx",
-              "Cz", "panels", "time s");
-  for (const SweepRow& r : rows)
-    std::printf("  %9.3f %10.4f %11.5f %11.5f %11.2e %11.5f %7d %8.2f\n", r.at.pitch_deg,
-                r.at.gap_over_d, r.coefficients.cs, r.coefficients.cm, r.coefficients.cx,
-                r.coefficients.cz, r.panels, r.seconds);
+  std::printf("  %9s %10s %-22s %-22s %11s %7s %8s\n", "pitch deg", "gap/D", "Cs", "Cm", "Cx",
+              "panels", "time s");
+  auto shown = [](double v, const ErrorEstimate& e) {
+    return e.error ? tl::format_pm(v, *e.error) : tl::format_significant(v, 5);
+  };
+  for (const SweepRowWithError& re : rows) {
+    const SweepRow& r = re.row;
+    std::printf("  %9.3f %10.4f %-22s %-22s %11.2e %7d %8.2f\n", r.at.pitch_deg, r.at.gap_over_d,
+                shown(r.coefficients.cs, re.error.cs).c_str(),
+                shown(r.coefficients.cm, re.error.cm).c_str(), r.coefficients.cx, r.panels,
+                r.seconds);
+  }
+  if (!rows.empty()) {
+    std::cout << "  ± is the discretization error: "
+              << (o.no_estimate ? std::string("not estimated (--no-estimate)")
+                                : method_text(nested_counts({v.nt, v.nx}, {})))
+              << "; time s is the finest mesh's\n";
+    if (!rows.front().error.cs.error) std::cout << "    " << rows.front().error.cs.why << '\n';
+  }
   if (!o.csv.empty()) std::cout << "  wrote " << o.csv << '\n';
 }
 
@@ -126,7 +161,11 @@ void add_sweep_command(CLI::App& top) {
   cmd->add_option("--pitch", opts->pitches, "pitch angles in degrees, same syntax (default 0)");
   cmd->add_option("--panels", opts->panels, "panels NTxNX (around x along), e.g. 15x60");
   cmd->add_option("--csv", opts->csv,
-                  "also write CSV: pitch_deg,gap_over_d,Cs,Cm,Cx,Cz,panels,seconds");
+                  "also write CSV: pitch_deg,gap_over_d,Cs,Cs_error,Cm,Cm_error,Cx,Cz,panels,"
+                  "seconds (an empty error cell: missing)");
+  cmd->add_flag("--no-estimate", opts->no_estimate,
+                "the one mesh only, without each row's discretization error (which costs about a "
+                "quarter more: the same sweep on two coarser meshes)");
   cmd->add_option("--inp-units", opts->inp_units, "length unit of a .inp file (default ft)")
       ->check(CLI::IsMember({"ft", "in", "m", "cm", "mm"}));
   cmd->footer(

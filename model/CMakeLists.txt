@@ -2,6 +2,7 @@
 # geometry/ needs only common; io/ reads and writes geometry/; biem/ solves on a geometry/ mesh;
 # prediction/ runs biem/ for a vehicle at a gap and pitch.
 add_library(tl_model STATIC
+  geometry/true_surface.cpp
   geometry/flat_panel.cpp
   geometry/mesh.cpp
   geometry/mesh_summary.cpp
@@ -27,6 +28,7 @@ add_library(tl_model STATIC
   biem/surface_velocity.cpp
   prediction/accuracy.cpp
   prediction/discretization_error.cpp
+  prediction/sweep_error.cpp
   prediction/prediction.cpp
   prediction/sweep.cpp
   prediction/vehicle_prediction.cpp

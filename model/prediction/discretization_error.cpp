@@ -121,6 +121,40 @@ ErrorEstimate richardson_error(const std::vector<double>& f, const std::vector<d
   return out;
 }
 
+std::vector<double> mesh_sizes(const std::vector<PanelCount>& meshes) {
+  std::vector<double> h;
+  for (const PanelCount& c : meshes)
+    h.push_back(1.0 / std::sqrt(static_cast<double>(c.around) * c.along));
+  return h;
+}
+
+CoefficientErrors coefficient_errors(const std::vector<Coefficients>& solved,
+                                     const std::vector<PanelCount>& meshes,
+                                     const ErrorEstimateOptions& options, const std::string& why) {
+  const std::vector<double> h = mesh_sizes(meshes);
+  auto estimate_of = [&](double Coefficients::*field) {
+    if (solved.size() < 2 || solved.size() != meshes.size())
+      return ErrorEstimate{std::nullopt, std::nullopt, why};
+    std::vector<double> f;
+    for (const Coefficients& c : solved) f.push_back(c.*field);
+    return richardson_error(f, h, options);
+  };
+  return {estimate_of(&Coefficients::cs), estimate_of(&Coefficients::cm),
+          estimate_of(&Coefficients::cx), estimate_of(&Coefficients::cz)};
+}
+
+std::string method_text(const std::vector<PanelCount>& meshes) {
+  std::string method = std::to_string(meshes.size()) + " meshes";
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    method.append(k == 0 ? " " : ", ");
+    method.append(count_text(meshes[k]));
+  }
+  method.append(meshes.size() >= 3   ? " (Richardson, observed order checked)"
+                : meshes.size() == 2 ? " (Richardson, formal order 2 assumed)"
+                                     : " (no estimate)");
+  return method;
+}
+
 PredictionWithError predict_with_error(const MeshForCount& mesh_for, PanelCount finest,
                                        const Flow& flow, const PredictOptions& options,
                                        const ErrorEstimateOptions& estimate) {
@@ -128,56 +162,45 @@ PredictionWithError predict_with_error(const MeshForCount& mesh_for, PanelCount 
   std::string why_fewer;
   out.meshes = nested_counts(finest, estimate, &why_fewer);
   std::vector<Prediction> solved;
-  std::vector<double> h;  // mesh size ∝ N^(-1/2) on a surface (Celik et al. 2008, eq. 1)
   std::string why_missing;
   for (std::size_t k = 0; k < out.meshes.size(); ++k) {
     const PanelCount c = out.meshes[k];
     if (k == 0) {
       solved.push_back(predict(mesh_for(c), flow, options));  // the reported one: its errors stand
-    } else {
-      try {
-        solved.push_back(predict(mesh_for(c), flow, options));
-      } catch (const std::exception& e) {
-        why_missing = "the coarser mesh " + count_text(c) + " could not be solved: " + e.what();
-        out.meshes.resize(k);
-        break;
-      }
+      continue;
     }
-    h.push_back(1.0 / std::sqrt(static_cast<double>(c.around) * c.along));
+    try {
+      solved.push_back(predict(mesh_for(c), flow, options));
+    } catch (const std::exception& e) {
+      why_missing = "the coarser mesh " + count_text(c) + " could not be solved: " + e.what();
+      out.meshes.resize(k);
+      break;
+    }
   }
   out.finest = solved.front();
-  if (why_missing.empty() && out.meshes.size() < 2) why_missing = why_fewer;
-
-  auto estimate_of = [&](auto&& value) {
-    if (!why_missing.empty()) return ErrorEstimate{std::nullopt, std::nullopt, why_missing};
-    std::vector<double> f;
-    for (const Prediction& p : solved) f.push_back(value(p));
-    return richardson_error(f, h, estimate);
-  };
-  out.cs = estimate_of([](const Prediction& p) { return p.coefficients.cs; });
-  out.cm = estimate_of([](const Prediction& p) { return p.coefficients.cm; });
-  out.cx = estimate_of([](const Prediction& p) { return p.coefficients.cx; });
-  out.cz = estimate_of([](const Prediction& p) { return p.coefficients.cz; });
-  if (options.added_mass) {
+  if (why_missing.empty()) why_missing = why_fewer;
+  std::vector<Coefficients> coefficients;
+  for (const Prediction& p : solved) coefficients.push_back(p.coefficients);
+  const CoefficientErrors errors = coefficient_errors(coefficients, out.meshes, estimate, why_missing);
+  out.cs = errors.cs;
+  out.cm = errors.cm;
+  out.cx = errors.cx;
+  out.cz = errors.cz;
+  if (options.added_mass && solved.size() >= 2) {
     // An entry is judged against its matrix's scale: the off-diagonal terms that vanish by
     // symmetry are round-off there, not something to extrapolate.
     const double scale = out.finest.added_mass.cwiseAbs().maxCoeff();
+    const double unit = scale > 0.0 ? scale : 1.0;
+    const std::vector<double> h = mesh_sizes(out.meshes);
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) {
-        const double unit = scale > 0.0 ? scale : 1.0;
-        const ErrorEstimate e =
-            estimate_of([&](const Prediction& p) { return p.added_mass(r, c) / unit; });
+        std::vector<double> f;
+        for (const Prediction& p : solved) f.push_back(p.added_mass(r, c) / unit);
+        const ErrorEstimate e = richardson_error(f, h, estimate);
         if (e.error) out.added_mass_error(r, c) = *e.error * unit;
       }
   }
-  out.method = std::to_string(out.meshes.size()) + " meshes";
-  for (std::size_t k = 0; k < out.meshes.size(); ++k) {
-    out.method.append(k == 0 ? " " : ", ");
-    out.method.append(count_text(out.meshes[k]));
-  }
-  out.method += out.meshes.size() >= 3   ? " (Richardson, observed order checked)"
-                : out.meshes.size() == 2 ? " (Richardson, formal order 2 assumed)"
-                                         : " (no estimate)";
+  out.method = method_text(out.meshes);
   return out;
 }
 

@@ -63,6 +63,21 @@ std::vector<PanelCount> nested_counts(PanelCount finest, const ErrorEstimateOpti
 ErrorEstimate richardson_error(const std::vector<double>& f, const std::vector<double>& h,
                                const ErrorEstimateOptions& options);
 
+// "3 meshes 24x48, 16x32, 10x22 (Richardson, observed order checked)".
+std::string method_text(const std::vector<PanelCount>& meshes);
+
+// The mesh size of each count, ∝ N^(−1/2) on a surface (Celik et al. 2008, eq. 1).
+std::vector<double> mesh_sizes(const std::vector<PanelCount>& meshes);
+
+// The errors of the finest of the coefficients solved on nested `meshes` (finest first, one
+// Coefficients per mesh); every one missing with `why` when fewer than two meshes were solved.
+struct CoefficientErrors {
+  ErrorEstimate cs, cm, cx, cz;
+};
+CoefficientErrors coefficient_errors(const std::vector<Coefficients>& solved,
+                                     const std::vector<PanelCount>& meshes,
+                                     const ErrorEstimateOptions& options, const std::string& why);
+
 // Solves every mesh of nested_counts(finest) through predict() and estimates each
 // coefficient's (and, when options.added_mass, each added-mass entry's) error. Throws what
 // predict() throws for the finest mesh; a coarser mesh that cannot be solved leaves the errors

@@ -177,7 +177,7 @@ TEST(CmdSweep, EveryCombinationGoesToTheCsvInOrder) {
   std::istringstream in(slurp(csv));
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "pitch_deg,gap_over_d,Cs,Cm,Cx,Cz,panels,seconds");
+  EXPECT_EQ(line, "pitch_deg,gap_over_d,Cs,Cs_error,Cm,Cm_error,Cx,Cz,panels,seconds");
   int rows = 0;
   double cs_first = 0, cs_second = 0;
   while (std::getline(in, line)) {

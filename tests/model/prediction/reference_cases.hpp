@@ -14,7 +14,9 @@
 #include "model/geometry/profile.hpp"
 #include "model/prediction/discretization_error.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
-#include "tests/model/spheroid_mesh.hpp"
+#include "tests/model/reference/lamb.hpp"
+#include "tests/model/reference/mfs_spheroid.hpp"
+#include "tests/model/reference/sphere_wall.hpp"
 
 namespace tl::model::testing {
 
@@ -51,7 +53,7 @@ inline ReferenceCase added_mass_case(double ld, int nt, int nx, int axis) {
   const double rho = 1000.0, volume = spheroid_volume(ld);
   double exact = 0.5;
   if (ld > 1.0) {
-    const Lamb lamb = lamb_coefficients(0.5 * ld, 0.5);
+    const reference::Lamb lamb = reference::lamb_coefficients(0.5 * ld, 0.5);
     exact = axis == 0 ? lamb.k1 : lamb.k2;
   }
   const char* names[] = {"k1 (surge)", "k2 (sway)", "k2 (heave)"};
@@ -67,13 +69,13 @@ inline ReferenceCase added_mass_case(double ld, int nt, int nx, int axis) {
           [](const PredictionWithError&) -> std::optional<double> { return std::nullopt; }};
 }
 
-// The Munk moment of a spheroid pitched in an unbounded stream: My = ½ρU²V (k2 − k1) sin 2θ
-// (Lamb §373; Newman §4.13), Cm = My / (qSL) > 0 (the bow is turned further away).
+// The Munk moment of a spheroid pitched in an unbounded stream (reference::munk_moment),
+// Cm = My / (qSL) > 0 (the bow is turned further away).
 inline ReferenceCase munk_case(double ld, int nt, int nx, double pitch_deg) {
-  const Lamb lamb = lamb_coefficients(0.5 * ld, 0.5);
   const double theta = pitch_deg * std::numbers::pi / 180.0;
   const double s = std::numbers::pi * 0.25;  // frontal area of D = 1 m
-  const double exact = spheroid_volume(ld) * (lamb.k2 - lamb.k1) * std::sin(2.0 * theta) / (s * ld);
+  const double q = 0.5 * 1000.0;               // ½ρU², U = 1 m/s
+  const double exact = reference::munk_moment(0.5 * ld, 0.5, theta, 1.0, 1000.0) / (q * s * ld);
   return {"L/D " + std::to_string(static_cast<int>(ld)) + " Munk Cm at " +
               std::to_string(static_cast<int>(pitch_deg)) + " deg " + std::to_string(nt) + "x" +
               std::to_string(nx),
@@ -81,6 +83,39 @@ inline ReferenceCase munk_case(double ld, int nt, int nx, double pitch_deg) {
           [](const PredictionWithError& p) { return p.finest.coefficients.cm; },
           [](const PredictionWithError& p) { return p.cm.error; },
           [](const PredictionWithError& p) { return p.cm.order; }};
+}
+
+// Cs of the sphere near the wall by the multipole image series (to ~15 digits).
+inline ReferenceCase sphere_wall_case(double gap_over_d, int nt, int nx) {
+  return {"sphere Cs at gap/D " + format_significant(gap_over_d, 3) + " " + std::to_string(nt) +
+              "x" + std::to_string(nx),
+          reference_spheroid(1.0, nt, nx, 0.0, gap_over_d),
+          reference::SphereNearWall(gap_over_d).cs(),
+          [](const PredictionWithError& p) { return p.finest.coefficients.cs; },
+          [](const PredictionWithError& p) { return p.cs.error; },
+          [](const PredictionWithError& p) { return p.cs.order; }};
+}
+
+// Cs or Cm of a spheroid near the wall (pitched or not) by the method of fundamental solutions
+// (converged to the digits its own tests show; far below these meshes' errors).
+inline ReferenceCase spheroid_wall_case(double ld, double gap_over_d, double pitch_deg, bool cm,
+                                        int nt, int nx) {
+  const double a = 0.5 * ld, b = 0.5, theta = pitch_deg * std::numbers::pi / 180.0;
+  const reference::MfsResult mfs = reference::mfs_spheroid(
+      {a, b, Eigen::Vector3d::Zero(), theta}, reference::spheroid_wall_height(a, b, theta, gap_over_d));
+  std::string name = "L/D " + std::to_string(static_cast<int>(ld)) + (cm ? " Cm" : " Cs") +
+                     " gap/D " + format_significant(gap_over_d, 3) + " pitch " +
+                     format_significant(pitch_deg, 2) + " " + std::to_string(nt) + "x" +
+                     std::to_string(nx);
+  if (cm)
+    return {name, reference_spheroid(ld, nt, nx, pitch_deg, gap_over_d), mfs.cm,
+            [](const PredictionWithError& p) { return p.finest.coefficients.cm; },
+            [](const PredictionWithError& p) { return p.cm.error; },
+            [](const PredictionWithError& p) { return p.cm.order; }};
+  return {name, reference_spheroid(ld, nt, nx, pitch_deg, gap_over_d), mfs.cs,
+          [](const PredictionWithError& p) { return p.finest.coefficients.cs; },
+          [](const PredictionWithError& p) { return p.cs.error; },
+          [](const PredictionWithError& p) { return p.cs.order; }};
 }
 
 // The estimate of one case, judged: inside (true error ≤ e) and width (e / true error).
