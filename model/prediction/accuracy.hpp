@@ -38,7 +38,7 @@ struct AccuracyChoice {
 // `accuracy`, until it is met. Refused (tl::InputError at `where`) before solving when the count
 // needed would not fit in memory (dense_solve_bytes against options.memory_limit or
 // available_memory()) or exceeds the panel limits, naming the count and the memory; a
-// NumericalError when five refinements do not meet it.
+// NumericalError when six meshes tried in turn do not meet it.
 AccuracyChoice predict_to_accuracy(const MeshForCount& mesh_for, PanelCount start,
                                    double accuracy, const Flow& flow,
                                    const PredictOptions& options,
