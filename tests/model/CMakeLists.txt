@@ -1,5 +1,6 @@
 # model/ suites, one per sub-folder. The default BIEM suite keeps to meshes of <= ~900 panels;
 # the convergence studies are the separate heavy executable.
+
 # The independent references (exact series, closed forms, the method of fundamental solutions)
 # that the panel code and its error estimate are judged against: test-only, no tl_model code.
 add_library(tl_model_reference STATIC
@@ -17,7 +18,7 @@ tl_add_test(test_model_io
   LIBS tl_model tl_test_support)
 tl_add_test(test_model_biem
   SOURCES biem/test_influence.cpp biem/test_sphere.cpp biem/test_spheroid.cpp biem/test_wall.cpp
-          biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp
+          biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp biem/test_accuracy.cpp
   LIBS tl_model tl_model_reference tl_test_support)
 tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp
           prediction/test_discretization_error.cpp LIBS tl_model tl_model_reference tl_test_support)
@@ -31,7 +32,8 @@ endif()
 tl_add_test(test_model_reference SOURCES reference/test_references.cpp LIBS tl_model_reference)
 tl_add_test(test_model_reference_heavy SOURCES reference/test_references_heavy.cpp
   LIBS tl_model_reference LABELS heavy)
-tl_add_test(test_model_accuracy_heavy SOURCES biem/test_accuracy_diagnosis_heavy.cpp
+tl_add_test(test_model_accuracy_heavy
+  SOURCES biem/test_accuracy_diagnosis_heavy.cpp biem/test_accuracy_heavy.cpp
   LIBS tl_model tl_model_reference LABELS heavy)
 tl_add_test(test_model_prediction_heavy SOURCES prediction/test_discretization_error_heavy.cpp
   LIBS tl_model tl_model_reference LABELS heavy)
