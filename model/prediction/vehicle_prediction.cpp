@@ -19,9 +19,17 @@ Reference reference_for(const Profile& profile) {
 }
 
 MeshForCase sweep_meshes(const Vehicle& vehicle, const Profile& profile) {
+  const MeshForCaseAndCount at = sweep_meshes_at_counts(vehicle, profile);
+  const PanelCount count{vehicle.nt, vehicle.nx};
+  return [at, count](const SweepCase& c) { return at(c, count); };
+}
+
+MeshForCaseAndCount sweep_meshes_at_counts(const Vehicle& vehicle, const Profile& profile) {
   // Copies: the callable may outlive the caller's references.
-  return [vehicle, profile](const SweepCase& c) {
+  return [vehicle, profile](const SweepCase& c, PanelCount count) {
     Vehicle placed = vehicle;
+    placed.nt = count.around;
+    placed.nx = count.along;
     placed.placement.wall_height.reset();
     placed.placement.gap_over_d = c.gap_over_d;
     placed.placement.pitch = c.pitch_deg * std::numbers::pi / 180.0;

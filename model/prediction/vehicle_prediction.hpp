@@ -4,6 +4,7 @@
 #include "model/prediction/prediction.hpp"
 #include "model/geometry/profile.hpp"
 #include "model/prediction/sweep.hpp"
+#include "model/prediction/sweep_error.hpp"
 #include "model/geometry/vehicle.hpp"
 
 namespace tl::model {
@@ -20,5 +21,8 @@ Reference reference_for(const Profile& profile);
 // The meshes of a sweep: the vehicle re-placed at each case's gap/D and pitch and re-panelled
 // with the one spline fitted already (the profile), nothing re-read.
 MeshForCase sweep_meshes(const Vehicle& vehicle, const Profile& profile);
+
+// Same, at any panel count (the nested meshes of sweep_with_error).
+MeshForCaseAndCount sweep_meshes_at_counts(const Vehicle& vehicle, const Profile& profile);
 
 }  // namespace tl::model

@@ -22,6 +22,7 @@ tl_add_test(test_model_biem
           biem/test_far_field.cpp biem/test_accuracy.cpp
   LIBS tl_model tl_model_reference tl_test_support)
 tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp prediction/test_sweep_reuse.cpp
+  prediction/test_discretization_error.cpp
   LIBS tl_model tl_model_reference tl_test_support)
 tl_add_test(test_model_biem_heavy SOURCES biem/test_biem_convergence_heavy.cpp LIBS tl_model tl_model_reference
   LABELS heavy)
@@ -35,4 +36,6 @@ tl_add_test(test_model_reference_heavy SOURCES reference/test_references_heavy.c
   LIBS tl_model_reference LABELS heavy)
 tl_add_test(test_model_accuracy_heavy
   SOURCES biem/test_accuracy_diagnosis_heavy.cpp biem/test_accuracy_heavy.cpp
+  LIBS tl_model tl_model_reference LABELS heavy)
+tl_add_test(test_model_prediction_heavy SOURCES prediction/test_discretization_error_heavy.cpp
   LIBS tl_model tl_model_reference LABELS heavy)
