@@ -21,6 +21,7 @@ add_library(tl_model STATIC
   biem/bie_system.cpp
   biem/body_block.cpp
   biem/coefficients.cpp
+  biem/far_field.cpp
   biem/images.cpp
   biem/influence.cpp
   biem/mirror_symmetry.cpp
@@ -37,3 +38,5 @@ target_link_libraries(tl_model PRIVATE PkgConfig::OPENBLAS)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(tl_model PUBLIC OpenMP::OpenMP_CXX)
 endif()
+# The far-field loop is vectorized only when sqrt need not set errno (its argument is positive).
+set_source_files_properties(biem/far_field.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -2,14 +2,18 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "model/biem/far_field.hpp"
 #include "model/biem/influence.hpp"
 #include "model/biem/openmp_policy.hpp"
 #include "model/geometry/panelizer.hpp"
@@ -139,6 +143,48 @@ void run_kernels() {
               exact_ns, far_ns, sink);
 }
 
+// The far field of a whole row, as the assembly uses it: the panels of a 4900-panel sphere at
+// 400 of its centroids, one pair at a time (influence_far, the first round's) against the
+// structure-of-arrays loop (FarFieldPanels::row, AVX2/FMA where the CPU has them), one thread,
+// alternating three times in this run.
+void run_far_rows() {
+  const Vehicle v = sphere(70, false);
+  const Mesh mesh = panelize(v, Profile(v));
+  const std::vector<FlatPanel>& flat = mesh.flat_panels();
+  std::vector<PanelMultipole> moments;
+  for (const FlatPanel& f : flat) moments.push_back(panel_multipole(f));
+  const FarFieldPanels soa(flat, AssemblyOptions{}.far_field_ratio);
+  const int n = mesh.size(), rows = 400;
+  std::vector<double> source(n), dipole(n);
+  double sink_pairs = 0.0, sink_rows = 0.0, worst = 0.0;
+  for (int round = 0; round < 3; ++round) {
+    auto t0 = Clock::now();
+    for (int i = 0; i < rows; ++i) {
+      const Eigen::Vector3d& p = mesh.panel(i * (n / rows)).centroid;
+      for (int j = 0; j < n; ++j) {
+        const Influence c = influence_far(p, moments[static_cast<std::size_t>(j)]);
+        source[j] = c.source;
+        dipole[j] = c.dipole;
+      }
+      for (int j = 0; j < n; ++j)
+        if (!soa.near(p, j)) sink_pairs += source[j] + dipole[j];
+    }
+    const double pair_ns = 1e9 * seconds_since(t0) / (static_cast<double>(rows) * n);
+    t0 = Clock::now();
+    for (int i = 0; i < rows; ++i) {
+      const Eigen::Vector3d& p = mesh.panel(i * (n / rows)).centroid;
+      soa.row(p, source.data(), dipole.data());
+      for (int j = 0; j < n; ++j)
+        if (!soa.near(p, j)) sink_rows += source[j] + dipole[j];
+    }
+    const double row_ns = 1e9 * seconds_since(t0) / (static_cast<double>(rows) * n);
+    worst = std::max(worst, std::abs(sink_rows - sink_pairs) / std::abs(sink_pairs));
+    std::printf("far-field row, one thread, %d panels: per pair %.2f ns, vectorized row %.2f ns "
+                "per evaluation (%.1fx; sums differ by %.1e relative)\n",
+                n, pair_ns, row_ns, pair_ns / row_ns, worst);
+  }
+}
+
 }  // namespace
 
 TL_PASSIVE_OPENMP_WAIT;  // as tunnellab does
@@ -161,6 +207,7 @@ int main(int argc, char** argv) {
                 std::thread::hardware_concurrency(),
                 std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(PASSIVE)");
     run_kernels();
+    run_far_rows();
     std::printf("%-22s %6s %7s %8s %8s %7s %8s %7s %8s %9s %8s %8s %8s %8s\n", "case", "panels",
                 "mesh s", "assem s", "solve s", "post s", "total s", "peak GB", "residual", "Cs",
                 "exact s", "speed-up", "dCs", "dm/m");

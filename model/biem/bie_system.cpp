@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/biem/far_field.hpp"
 #include "model/biem/openmp_policy.hpp"
 
 namespace tl::model {
@@ -15,28 +16,27 @@ namespace {
 
 using Eigen::Vector3d;
 
-// The kernels of one source of panels (the body's, or their wall images) with the far-field
-// moments made once per assembly.
+// The kernels of one source of panels (the body's, or their wall images) at one field point,
+// with the far-field data made once per assembly.
 struct PanelSet {
   const std::vector<FlatPanel>* panels = nullptr;
-  std::vector<PanelMultipole> far;  // empty when the far field is off
-  std::vector<double> far_distance2;
+  bool use_far = false;
+  FarFieldPanels far;  // empty when the far field is off
 
-  PanelSet(const std::vector<FlatPanel>& flat, double far_ratio) : panels(&flat) {
-    if (far_ratio <= 0.0) return;
-    far.reserve(flat.size());
-    far_distance2.reserve(flat.size());
-    for (const FlatPanel& f : flat) {
-      far.push_back(panel_multipole(f));
-      far_distance2.push_back(far_ratio * far_ratio * f.radius * f.radius);
+  PanelSet(const std::vector<FlatPanel>& flat, double far_ratio)
+      : panels(&flat), use_far(far_ratio > 0.0), far(use_far ? FarFieldPanels(flat, far_ratio) : FarFieldPanels()) {}
+
+  // source[j], dipole[j] of every panel j at p: the far field for all of them in one vectorized
+  // pass, then the exact kernel for the near pairs (a few per row) in a second one.
+  void row(const Vector3d& p, double* source, double* dipole) const {
+    const auto n = static_cast<int>(panels->size());
+    if (use_far) far.row(p, source, dipole);
+    for (int j = 0; j < n; ++j) {
+      if (use_far && !far.near(p, j)) continue;
+      const Influence c = influence(p, (*panels)[static_cast<std::size_t>(j)]);
+      source[j] = c.source;
+      dipole[j] = c.dipole;
     }
-  }
-
-  Influence at(const Vector3d& p, std::size_t j) const {
-    const FlatPanel& f = (*panels)[j];
-    if (!far.empty() && (p - f.centroid).squaredNorm() > far_distance2[j])
-      return influence_far(p, far[j]);
-    return influence(p, f);
   }
 };
 
@@ -49,29 +49,32 @@ struct Kernels {
   }
 };
 
-// One row of the full equations at field point p = centroid of panel i: matrix_row(j) = 2π δ_ij
-// − D_ij and source_row(j) = S_ij, each with panel j's wall image when there is one.
+// One thread's rows: the full row and the kernels of each set of panels at one field point.
+struct RowScratch {
+  Eigen::RowVectorXd matrix, source;
+  Eigen::VectorXd set_source, set_dipole;
+  explicit RowScratch(int n) : matrix(n), source(n), set_source(n), set_dipole(n) {}
+};
+
+// One row of the full equations at field point p = centroid of panel i: matrix(j) = 2π δ_ij
+// − D_ij and source(j) = S_ij, each with panel j's wall image when there is one.
 // `part` keeps only the body's panels (with the 2π of the diagonal) or only their images.
-void full_row(const Mesh& mesh, const Kernels& kernels, int i, BlockPart part,
-              Eigen::RowVectorXd& matrix_row, Eigen::RowVectorXd& source_row) {
-  const int n = mesh.size();
+void full_row(const Mesh& mesh, const Kernels& kernels, int i, BlockPart part, RowScratch& s) {
   const Vector3d& p = mesh.panel(i).centroid;
-  const bool body = part != BlockPart::images;
-  const bool image = part != BlockPart::body && kernels.image;
-  for (int j = 0; j < n; ++j) {
-    Influence c;
-    if (body) {
-      c = kernels.body.at(p, static_cast<std::size_t>(j));
-      // The collocation point lies on its own panel: principal value of the dipole is 0.
-      if (i == j) c.dipole = 0.0;
-    }
-    if (image) {
-      const Influence w = kernels.image->at(p, static_cast<std::size_t>(j));
-      c.source += w.source;
-      c.dipole += w.dipole;
-    }
-    matrix_row(j) = (body && i == j ? 2.0 * std::numbers::pi : 0.0) - c.dipole;
-    source_row(j) = c.source;
+  s.matrix.setZero();
+  s.source.setZero();
+  if (part != BlockPart::images) {
+    kernels.body.row(p, s.set_source.data(), s.set_dipole.data());
+    // The collocation point lies on its own panel: principal value of the dipole is 0.
+    s.set_dipole(i) = 0.0;
+    s.matrix -= s.set_dipole.transpose();
+    s.source += s.set_source.transpose();
+    s.matrix(i) += 2.0 * std::numbers::pi;
+  }
+  if (part != BlockPart::body && kernels.image) {
+    kernels.image->row(p, s.set_source.data(), s.set_dipole.data());
+    s.matrix -= s.set_dipole.transpose();
+    s.source += s.set_source.transpose();
   }
 }
 
@@ -88,12 +91,12 @@ BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::Matr
   const double pairs = static_cast<double>(n) * n * (images.empty() ? 1.0 : 2.0);
 #pragma omp parallel num_threads(threads_for(pairs))
   {
-    Eigen::RowVectorXd matrix_row(n), source_row(n);
+    RowScratch row(n);
 #pragma omp for schedule(dynamic, 16)
     for (int i = 0; i < n; ++i) {
-      full_row(mesh, kernels, i, BlockPart::all, matrix_row, source_row);
-      system.matrix.row(i) = matrix_row;
-      system.rhs.row(i) = -source_row * sigma;
+      full_row(mesh, kernels, i, BlockPart::all, row);
+      system.matrix.row(i) = row.matrix;
+      system.rhs.row(i) = -row.source * sigma;
     }
   }
   return system;
@@ -116,12 +119,14 @@ MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const
   const double sets = part == BlockPart::all && !images.empty() ? 2.0 : 1.0;
 #pragma omp parallel num_threads(threads_for(sets * ne * n))
   {
-    Eigen::RowVectorXd matrix_row(n), source_row(n);
+    RowScratch row(n);
+    const Eigen::RowVectorXd& matrix_row = row.matrix;
+    const Eigen::RowVectorXd& source_row = row.source;
     Eigen::RowVectorXd even_matrix(ne), even_source(ne), odd_matrix(no), odd_source(no);
 #pragma omp for schedule(dynamic, 8)
     for (int r = 0; r < ne; ++r) {
       const int i = map.even_panels[static_cast<std::size_t>(r)];
-      full_row(mesh, kernels, i, part, matrix_row, source_row);
+      full_row(mesh, kernels, i, part, row);
       // Folded in a contiguous row of this thread's, then written once.
       even_matrix.setZero();
       even_source.setZero();

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <string>
 
+#include "model/biem/far_field.hpp"
+#include "model/biem/images.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/profile.hpp"
 #include "model/io/vehicle_file.hpp"
@@ -87,6 +89,46 @@ TEST(FarField, EffectFallsAsTheRatioGrows) {
   std::printf("CSDL gap/D 0.1: dCs %.2e at ratio 2, %.2e at ratio 4\n", near.cs, far.cs);
   EXPECT_GT(near.cs, 0.0);
   EXPECT_LT(far.cs, near.cs / 4.0);
+}
+
+TEST(FarField, VectorizedRowEqualsThePanelByPanelExpansion) {
+  // The assembly's structure-of-arrays loop against influence_far() one panel at a time, for a
+  // sphere's panels and their wall images, at centroids of the mesh and at points off it: the
+  // same formula in another order of operations (and FMA on AVX2 machines), so they agree to a
+  // few rounding errors of the largest term; 1e-13 of it is ~500 of them. The near test must be
+  // influence_far's criterion exactly, since the caller replaces those pairs.
+  const Vehicle v = sphere(20, 0.1);
+  const Mesh mesh = panelize(v, Profile(v));
+  const WallImages images(mesh);
+  const double ratio = AssemblyOptions{}.far_field_ratio;
+  for (const std::vector<FlatPanel>* set : {&mesh.flat_panels(), &images.panels()}) {
+    const FarFieldPanels soa(*set, ratio);
+    ASSERT_EQ(soa.size(), static_cast<int>(set->size()));
+    std::vector<double> source(set->size()), dipole(set->size());
+    int far_pairs = 0, near_pairs = 0;
+    for (int i = 0; i < mesh.size(); i += 7) {
+      for (const Eigen::Vector3d& p :
+           {mesh.panel(i).centroid, Eigen::Vector3d(mesh.panel(i).centroid * 1.7)}) {
+        soa.row(p, source.data(), dipole.data());
+        for (std::size_t j = 0; j < set->size(); ++j) {
+          const FlatPanel& f = (*set)[j];
+          const bool near = (p - f.centroid).norm() <= ratio * f.radius;
+          ASSERT_EQ(soa.near(p, static_cast<int>(j)), near) << "panel " << j;
+          if (near) {
+            ++near_pairs;
+            continue;
+          }
+          ++far_pairs;
+          const Influence one = influence_far(p, panel_multipole(f));
+          const double scale = std::abs(one.source) + std::abs(one.dipole);
+          ASSERT_NEAR(source[j], one.source, 1e-13 * scale) << "panel " << j;
+          ASSERT_NEAR(dipole[j], one.dipole, 1e-13 * scale) << "panel " << j;
+        }
+      }
+    }
+    EXPECT_GT(near_pairs, 0);  // both kinds of pair were checked
+    EXPECT_GT(far_pairs, near_pairs);
+  }
 }
 
 }  // namespace
