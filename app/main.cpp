@@ -5,7 +5,6 @@
 #include "app/command.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
-#include "model/biem/openmp_policy.hpp"
 
 namespace tl::app {
 std::vector<CommandEntry>& command_registry() {
@@ -13,8 +12,6 @@ std::vector<CommandEntry>& command_registry() {
   return registry;
 }
 }  // namespace tl::app
-
-TL_PASSIVE_OPENMP_WAIT;  // the BIEM's threads yield their cores at barriers (see the header)
 
 int main(int argc, char** argv) {
   CLI::App app{

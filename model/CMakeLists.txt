@@ -37,6 +37,12 @@ target_link_libraries(tl_model PUBLIC tl_common Eigen3::Eigen tomlplusplus::toml
 target_link_libraries(tl_model PRIVATE PkgConfig::OPENBLAS)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(tl_model PUBLIC OpenMP::OpenMP_CXX)
+  # After OpenBLAS and libgomp on every link line, so that its constructor runs before libgomp's
+  # (biem/passive_openmp_wait.cpp says why; the test of `tunnellab` checks the order holds).
+  add_library(tl_passive_openmp_wait SHARED biem/passive_openmp_wait.cpp)
+  # Nothing calls it, so the linker must be told to keep it (--no-as-needed).
+  target_link_libraries(tl_model PUBLIC "-Wl,--push-state,--no-as-needed" tl_passive_openmp_wait
+                        "-Wl,--pop-state")
 endif()
 # The far-field loop is vectorized only when sqrt need not set errno (its argument is positive).
 set_source_files_properties(biem/far_field.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -15,7 +15,6 @@
 
 #include "model/biem/far_field.hpp"
 #include "model/biem/influence.hpp"
-#include "model/biem/openmp_policy.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/profile.hpp"
 #include "model/io/vehicle_file.hpp"
@@ -187,8 +186,6 @@ void run_far_rows() {
 
 }  // namespace
 
-TL_PASSIVE_OPENMP_WAIT;  // as tunnellab does
-
 int main(int argc, char** argv) {
   // --quick: the sizes up to ~2000 panels; --exact-up-to N: compare with the exact dense path
   // up to N panels (default 2100: beyond it the exact path takes minutes).
@@ -205,7 +202,7 @@ int main(int argc, char** argv) {
         "'exact' is the full dense system with exact kernels in the same run\n");
     std::printf("threads: %d OpenMP, %u hardware; OMP_WAIT_POLICY=%s\n", omp_get_max_threads(),
                 std::thread::hardware_concurrency(),
-                std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(PASSIVE)");
+                std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(unset)");
     run_kernels();
     run_far_rows();
     std::printf("%-22s %6s %7s %8s %8s %7s %8s %7s %8s %9s %8s %8s %8s %8s\n", "case", "panels",

@@ -164,16 +164,21 @@ TEST(CmdSweep, BadListsExitTwoAndWriteNoCsv) {
 
 namespace {
 
-// The BIEM's OpenMP threads wait passively (TL_PASSIVE_OPENMP_WAIT, model/biem/openmp_policy.hpp)
-// unless the user chose otherwise; libgomp itself reports what it read (OMP_DISPLAY_ENV).
+// The BIEM's OpenMP threads wait passively (libtl_passive_openmp_wait.so,
+// model/biem/passive_openmp_wait.cpp) unless the user chose otherwise. libgomp reports what it
+// read (OMP_DISPLAY_ENV); its wait policy line says PASSIVE for an unset policy too, so the
+// spin count is what tells: 0 only when it read PASSIVE, 300000 by default (the first round's
+// check of the policy line passed while libgomp spun).
 TEST(CmdPredict, OpenMpWaitsPassivelyUnlessTheUserSetsThePolicy) {
   const std::string run = std::string(TL_BINARY_DIR "/app/tunnellab --version");
-  const auto by_default = tl::test::run_shell("env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=true " + run);
+  const auto by_default =
+      tl::test::run_shell("env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose " + run);
   ASSERT_EQ(by_default.status, 0) << by_default.err;
-  EXPECT_NE(by_default.err.find("OMP_WAIT_POLICY = 'PASSIVE'"), std::string::npos)
-      << by_default.err;
-  const auto chosen = tl::test::run_shell("env OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=true " + run);
+  EXPECT_NE(by_default.err.find("GOMP_SPINCOUNT = '0'"), std::string::npos) << by_default.err;
+  const auto chosen = tl::test::run_shell(
+      "env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=verbose " + run);
   EXPECT_NE(chosen.err.find("OMP_WAIT_POLICY = 'ACTIVE'"), std::string::npos) << chosen.err;
+  EXPECT_EQ(chosen.err.find("GOMP_SPINCOUNT = '0'"), std::string::npos) << chosen.err;
 }
 
 }  // namespace
