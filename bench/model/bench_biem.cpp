@@ -14,7 +14,11 @@
 #include <vector>
 
 #include "model/biem/far_field.hpp"
+#include "model/biem/bie_system.hpp"
+#include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
+#include "model/biem/mirror_symmetry.hpp"
+#include "model/biem/solver.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/profile.hpp"
 #include "model/io/vehicle_file.hpp"
@@ -184,6 +188,35 @@ void run_far_rows() {
   }
 }
 
+// The half systems' solve by LU and by GMRES (1e-10) side by side, 7 right-hand sides, with the
+// wall: what the choice between them by size rests on.
+void run_solvers(int n_side) {
+  const Vehicle v = sphere(n_side, true);
+  const Mesh mesh = panelize(v, Profile(v));
+  const WallImages images(mesh);
+  const auto map = detect_mirror_symmetry(mesh);
+  if (!map) return;
+  const Eigen::MatrixXd sigma = Eigen::MatrixXd::Random(mesh.size(), 7);
+  const MirroredBieSystem s = assemble_mirrored(mesh, images, *map, split_even_odd(*map, sigma));
+  for (int round = 0; round < 2; ++round) {
+    auto t0 = Clock::now();
+    const SolveResult lu_e = DenseLuSolver().solve(s.even.matrix, s.even.rhs);
+    const SolveResult lu_o = DenseLuSolver().solve(s.odd.matrix, s.odd.rhs);
+    const double lu_s = seconds_since(t0);
+    t0 = Clock::now();
+    const SolveResult gm_e = GmresSolver(1e-10).solve(s.even.matrix, s.even.rhs);
+    const SolveResult gm_o = GmresSolver(1e-10).solve(s.odd.matrix, s.odd.rhs);
+    const double gm_s = seconds_since(t0);
+    const double diff = std::max((gm_e.x - lu_e.x).norm() / lu_e.x.norm(),
+                                 (gm_o.x - lu_o.x).norm() / lu_o.x.norm());
+    std::printf("half systems of the %d-panel sphere with the wall (%ld + %ld unknowns, 7 rhs): "
+                "LU %.3f s, GMRES %.3f s (%d + %d iterations; %.1fx; solutions differ by %.1e)\n",
+                mesh.size(), static_cast<long>(s.even.matrix.rows()),
+                static_cast<long>(s.odd.matrix.rows()), lu_s, gm_s, gm_e.iterations,
+                gm_o.iterations, lu_s / gm_s, diff);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -217,6 +250,7 @@ int main(int argc, char** argv) {
       run("sphere, gap/D 0.1", sphere(sizes[i], true), exact);
     }
     run_sweep();
+    for (const int side : {30, 45, 70}) run_solvers(side);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_biem: %s\n", e.what());
     return 1;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 #include <sstream>
-#include <unsupported/Eigen/IterativeSolvers>
+#include <algorithm>
 #include <vector>
 
 #include "common/error.hpp"
@@ -19,6 +19,10 @@ extern "C" {
 void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
 void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda,
              const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_len);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc, std::size_t transa_len,
+            std::size_t transb_len);
 void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
              double* rcond, double* work, int* iwork, int* info, std::size_t norm_len);
 }
@@ -55,6 +59,16 @@ void check_finite(const Eigen::MatrixXd& m, const char* what) {
   if (!m.allFinite())
     throw NumericalError(std::string("BIEM: the ") + what +
                          " contains NaN or infinity (a degenerate panel or a bad input)");
+}
+
+// w = a v through OpenBLAS's dgemm (threaded, the CPU's kernels): 2-3x Eigen's own product for
+// the tall, narrow v of GMRES.
+void product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w) {
+  const int m = static_cast<int>(a.rows()), n = static_cast<int>(v.cols()),
+            k = static_cast<int>(a.cols());
+  const double one = 1.0, zero = 0.0;
+  w.resize(m, n);
+  dgemm_("N", "N", &m, &n, &k, &one, a.data(), &m, v.data(), &k, &zero, w.data(), &m, 1, 1);
 }
 
 }  // namespace
@@ -107,34 +121,128 @@ SolveResult DenseLuSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd
   return out;
 }
 
+// Restarted GMRES (modified Gram–Schmidt, Givens rotations) run for all right-hand sides at once:
+// each column has its own Krylov basis, but the product with A of all their newest vectors is
+// one matrix–matrix product, which reads A once per iteration instead of once per column.
+// Right-preconditioned by the diagonal (x = diag(A)⁻¹ y), so the residual it measures is A's.
 SolveResult GmresSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
   check_finite(a, "influence matrix");
   check_finite(b, "right-hand side");
-  Eigen::GMRES<Eigen::MatrixXd, Eigen::DiagonalPreconditioner<double>> gmres;
-  gmres.setTolerance(tolerance_);
-  gmres.setMaxIterations(max_iterations_);
-  gmres.set_restart(std::min<int>(static_cast<int>(a.rows()), 100));
-  gmres.compute(a);
+  const Eigen::Index n = a.rows(), m = b.cols();
   SolveResult out;
-  out.x.resize(a.cols(), b.cols());
-  for (int c = 0; c < b.cols(); ++c) {
-    out.x.col(c) = gmres.solve(b.col(c));
-    out.iterations = std::max(out.iterations, static_cast<int>(gmres.iterations()));
-    if (gmres.info() != Eigen::Success) {
-      std::ostringstream s;
-      s << "BIEM: GMRES did not converge to " << tolerance_ << " in " << max_iterations_
-        << " iterations (relative residual " << gmres.error() << " at right-hand side " << c
-        << "); no answer is returned";
-      throw NumericalError(s.str());
+  out.x.setZero(n, m);
+  if (n == 0) return out;
+  Eigen::VectorXd scale = a.diagonal();
+  for (Eigen::Index i = 0; i < n; ++i) scale(i) = scale(i) != 0.0 ? 1.0 / scale(i) : 1.0;
+  const int restart = static_cast<int>(std::min<Eigen::Index>(n, 60));
+  const Eigen::VectorXd b_norm = b.colwise().norm().transpose();
+  Eigen::MatrixXd residual = b;
+  std::vector<Eigen::MatrixXd> basis(static_cast<std::size_t>(m));  // n x (restart + 1) each
+  std::vector<Eigen::MatrixXd> hess(static_cast<std::size_t>(m));   // (restart + 1) x restart
+  std::vector<Eigen::VectorXd> g(static_cast<std::size_t>(m)), cs(g), sn(g);
+  auto relative = [&](Eigen::Index c, double r) { return b_norm(c) > 0.0 ? r / b_norm(c) : r; };
+  int done_iterations = 0;
+  double worst = 0.0;
+  for (;;) {
+    // The columns still above the tolerance, by their true residual.
+    std::vector<Eigen::Index> active;
+    worst = 0.0;
+    for (Eigen::Index c = 0; c < m; ++c) {
+      const double r = relative(c, residual.col(c).norm());
+      worst = std::max(worst, r);
+      if (r > tolerance_) active.push_back(c);
     }
+    if (active.empty()) break;
+    if (done_iterations >= max_iterations_) {
+      std::ostringstream msg;
+      msg << "BIEM: GMRES did not converge to " << tolerance_ << " in " << max_iterations_
+          << " iterations (relative residual " << worst << " at right-hand side "
+          << active.front() << "); no answer is returned";
+      throw NumericalError(msg.str());
+    }
+    for (const Eigen::Index c : active) {
+      const auto k = static_cast<std::size_t>(c);
+      const double beta = residual.col(c).norm();
+      basis[k].setZero(n, restart + 1);
+      basis[k].col(0) = residual.col(c) / beta;
+      hess[k].setZero(restart + 1, restart);
+      g[k].setZero(restart + 1);
+      g[k](0) = beta;
+      cs[k].setZero(restart);
+      sn[k].setZero(restart);
+    }
+    const auto na = static_cast<Eigen::Index>(active.size());
+    std::vector<int> steps(active.size(), 0);  // Krylov dimension reached per active column
+    std::vector<bool> open(active.size(), true);
+    Eigen::MatrixXd v(n, na), w(n, na);
+    for (int j = 0; j < restart && done_iterations < max_iterations_; ++j) {
+      bool any = false;
+      for (Eigen::Index q = 0; q < na; ++q) {
+        v.col(q) = scale.cwiseProduct(basis[static_cast<std::size_t>(active[q])].col(j));
+        any = any || open[q];
+      }
+      if (!any) break;
+      product(a, v, w);  // the one pass over A of this iteration
+      ++done_iterations;
+      for (Eigen::Index q = 0; q < na; ++q) {
+        if (!open[q]) continue;
+        const auto k = static_cast<std::size_t>(active[q]);
+        Eigen::VectorXd x = w.col(q);
+        for (int i = 0; i <= j; ++i) {
+          hess[k](i, j) = basis[k].col(i).dot(x);
+          x -= hess[k](i, j) * basis[k].col(i);
+        }
+        const double h_next = x.norm();
+        hess[k](j + 1, j) = h_next;
+        if (h_next > 0.0) basis[k].col(j + 1) = x / h_next;
+        for (int i = 0; i < j; ++i) {  // the earlier rotations, then a new one for this column
+          const double t = cs[k](i) * hess[k](i, j) + sn[k](i) * hess[k](i + 1, j);
+          hess[k](i + 1, j) = -sn[k](i) * hess[k](i, j) + cs[k](i) * hess[k](i + 1, j);
+          hess[k](i, j) = t;
+        }
+        const double r = std::hypot(hess[k](j, j), hess[k](j + 1, j));
+        cs[k](j) = hess[k](j, j) / r;
+        sn[k](j) = hess[k](j + 1, j) / r;
+        hess[k](j, j) = r;
+        hess[k](j + 1, j) = 0.0;
+        g[k](j + 1) = -sn[k](j) * g[k](j);
+        g[k](j) = cs[k](j) * g[k](j);
+        steps[static_cast<std::size_t>(q)] = j + 1;
+        // The estimate of the residual; a quarter of the tolerance so that the true residual,
+        // checked after the update, is below it without another cycle.
+        if (relative(active[q], std::abs(g[k](j + 1))) <= 0.25 * tolerance_ || h_next == 0.0)
+          open[q] = false;
+      }
+    }
+    for (Eigen::Index q = 0; q < na; ++q) {
+      const auto k = static_cast<std::size_t>(active[q]);
+      const int s_q = steps[static_cast<std::size_t>(q)];
+      if (s_q == 0) continue;
+      const Eigen::VectorXd y = hess[k].topLeftCorner(s_q, s_q).triangularView<Eigen::Upper>().solve(
+          g[k].head(s_q));
+      out.x.col(active[q]) += scale.cwiseProduct(basis[k].leftCols(s_q) * y);
+    }
+    out.iterations = done_iterations;
+    product(a, out.x, residual);
+    residual = b - residual;
   }
   check_finite(out.x, "solution");
-  out.residual = relative_residual(a, out.x, b);
+  out.residual = worst;
   return out;
 }
 
+std::string SizedSolver::name() const {
+  std::ostringstream s;
+  s << lu_.name() << " below " << gmres_from_ << " unknowns, " << gmres_.name() << " from there";
+  return s.str();
+}
+
+SolveResult SizedSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
+  return a.rows() >= gmres_from_ ? gmres_.solve(a, b) : lu_.solve(a, b);
+}
+
 std::shared_ptr<const LinearSolver> default_solver() {
-  static const auto solver = std::make_shared<const DenseLuSolver>();
+  static const auto solver = std::make_shared<const SizedSolver>();
   return solver;
 }
 

@@ -35,14 +35,16 @@ class DenseLuSolver : public LinearSolver {
   double min_rcond_;
 };
 
-// Eigen's GMRES with a diagonal preconditioner: O(N²) per iteration; the 2π I − D matrix of a
-// closed body is well conditioned: 7 iterations to 1e-10 for a sphere at gap/D 0.1 with 400 or
-// 1600 panels.
+// Restarted GMRES with a diagonal preconditioner, all right-hand sides together (one pass over A
+// per iteration for all of them): O(N² m) per iteration; the 2π I − D matrix of a closed body is
+// well conditioned: 7 iterations to 1e-10 for a sphere at gap/D 0.1 with 400 or 1600 panels.
+// Converged when every column's true relative residual ||A x − b|| / ||b|| is below the
+// tolerance; otherwise, after max_iterations, a NumericalError naming the residual.
 class GmresSolver : public LinearSolver {
  public:
   explicit GmresSolver(double tolerance = 1e-10, int max_iterations = 500)
       : tolerance_(tolerance), max_iterations_(max_iterations) {}
-  std::string name() const override { return "GMRES (diagonal preconditioner)"; }
+  std::string name() const override { return "GMRES (diagonal preconditioner, blocked over the right-hand sides)"; }
   SolveResult solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const override;
 
  private:
@@ -50,6 +52,25 @@ class GmresSolver : public LinearSolver {
   int max_iterations_;
 };
 
+// LU below `gmres_from` unknowns, GMRES (1e-10) from there: LU's O(N³) passes GMRES's ~10
+// iterations of O(N² m) between 1000 unknowns (the two equal within the noise) and 2450 (GMRES
+// 3.5-3.9x faster), measured side by side by bench_biem ("half systems") at load average 8.4.
+// A tolerance of 1e-10 changes Cs, Cm and the added mass by ~1e-11 relative (tested). LU refuses
+// an ill-conditioned system by its rcond; GMRES has none (rcond 0, "unknown"), so a system that
+// needs more than 100 iterations, ten times a well-conditioned one's, is refused instead.
+class SizedSolver : public LinearSolver {
+ public:
+  explicit SizedSolver(long gmres_from = 1500) : gmres_from_(gmres_from) {}
+  std::string name() const override;
+  SolveResult solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const override;
+
+ private:
+  long gmres_from_;
+  DenseLuSolver lu_;
+  GmresSolver gmres_{1e-10, 100};
+};
+
+// The SizedSolver with the measured threshold.
 std::shared_ptr<const LinearSolver> default_solver();
 
 // Relative residual ||A x − b|| / ||b||, the largest over the columns.

@@ -161,6 +161,26 @@ TEST(Solver, GmresAgreesWithLuOnTheBieSystem) {
   EXPECT_NEAR(a.coefficients.cs, b.coefficients.cs, 1e-8);
 }
 
+TEST(Solver, SizedSolverTakesGmresFromItsThresholdWithLusAnswer) {
+  // The default solver's GMRES (1e-10) against LU on a sphere near the wall, its threshold put
+  // at 0 so that this small system takes the GMRES path (rcond 0: unknown); at the default
+  // threshold it takes LU (rcond > 0). A residual of 1e-10 on a second-kind system (condition
+  // ~10) moves φ and the integrals of it by ~1e-9 at most; 1e-8 leaves a margin and is still
+  // four orders below the 1e-4 the issue allows an approximation.
+  const Mesh mesh = sphere_mesh(0.5, 12, 12, 0.8);
+  PredictOptions lu = options(), gm = options(), by_default = options();
+  lu.solver = std::make_shared<DenseLuSolver>();
+  gm.solver = std::make_shared<SizedSolver>(0);
+  const Prediction a = predict(mesh, Flow{}, lu), b = predict(mesh, Flow{}, gm);
+  EXPECT_EQ(b.rcond, 0.0);
+  EXPECT_GT(predict(mesh, Flow{}, by_default).rcond, 0.01);
+  EXPECT_LT(b.residual, 1e-10);
+  const double scale = std::abs(a.coefficients.cs) + std::abs(a.coefficients.cm);
+  EXPECT_LT(std::abs(a.coefficients.cs - b.coefficients.cs), 1e-8 * scale);
+  EXPECT_LT(std::abs(a.coefficients.cm - b.coefficients.cm), 1e-8 * scale);
+  EXPECT_LT((a.added_mass - b.added_mass).norm(), 1e-8 * a.added_mass.norm());
+}
+
 TEST(Coefficients, SignsFollowTheLabConventions) {
   // A force towards the wall (−z) is suction; a positive My (about +y) lifts the bow.
   const Coefficients c =
