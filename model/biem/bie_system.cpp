@@ -24,7 +24,9 @@ struct PanelSet {
   FarFieldPanels far;  // empty when the far field is off
 
   PanelSet(const std::vector<FlatPanel>& flat, double far_ratio)
-      : panels(&flat), use_far(far_ratio > 0.0), far(use_far ? FarFieldPanels(flat, far_ratio) : FarFieldPanels()) {}
+      : panels(&flat),
+        use_far(far_ratio > 0.0),
+        far(use_far ? FarFieldPanels(flat, far_ratio) : FarFieldPanels()) {}
 
   // source[j], dipole[j] of every panel j at p: the far field for all of them in one vectorized
   // pass, then the exact kernel for the near pairs (a few per row) in a second one.

@@ -44,7 +44,8 @@ PanelMultipole panel_multipole(const FlatPanel& panel);
 //   source ≈ A/d + (3 rᵀJr − d² tr J) / (2 d⁵),
 //   dipole = −n·∇_p source ≈ A z/d³ + (15/2) rᵀJr z/d⁷ − (3/2) tr J z/d⁵  (n·J = 0).
 // The first neglected term is the octupole: the relative error falls like (radius/distance)³
-// (test_influence.cpp). Used only beyond AssemblyOptions::far_field_ratio.
+// (test_influence.cpp). Used only beyond AssemblyOptions::far_field_ratio; the assembly evaluates
+// the same formula a whole row at a time (FarFieldPanels, far_field.hpp; tested to agree).
 Influence influence_far(const Eigen::Vector3d& p, const PanelMultipole& panel);
 
 }  // namespace tl::model

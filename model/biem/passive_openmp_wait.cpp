@@ -1,4 +1,4 @@
-// libtl_passive_openmp_wait.so: sets OMP_WAIT_POLICY=PASSIVE (unless the user chose) before libgomp reads it.
+// libtl_passive_openmp_wait.so: OMP_WAIT_POLICY=PASSIVE, unless the user chose, before libgomp.
 //
 // libgomp reads the policy once, in its own constructor; without it, each thread that waits
 // spins for 300000 rounds (GOMP_SPINCOUNT) after every parallel region and at every barrier,

@@ -218,8 +218,8 @@ SolveResult GmresSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
       const auto k = static_cast<std::size_t>(active[q]);
       const int s_q = steps[static_cast<std::size_t>(q)];
       if (s_q == 0) continue;
-      const Eigen::VectorXd y = hess[k].topLeftCorner(s_q, s_q).triangularView<Eigen::Upper>().solve(
-          g[k].head(s_q));
+      const Eigen::VectorXd y =
+          hess[k].topLeftCorner(s_q, s_q).triangularView<Eigen::Upper>().solve(g[k].head(s_q));
       out.x.col(active[q]) += scale.cwiseProduct(basis[k].leftCols(s_q) * y);
     }
     out.iterations = done_iterations;
