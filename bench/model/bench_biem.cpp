@@ -2,16 +2,23 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "model/biem/far_field.hpp"
+#include "model/biem/bie_system.hpp"
+#include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
-#include "model/biem/openmp_policy.hpp"
+#include "model/biem/mirror_symmetry.hpp"
+#include "model/biem/solver.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/profile.hpp"
 #include "model/io/vehicle_file.hpp"
@@ -139,9 +146,78 @@ void run_kernels() {
               exact_ns, far_ns, sink);
 }
 
-}  // namespace
+// The far field of a whole row, as the assembly uses it: the panels of a 4900-panel sphere at
+// 400 of its centroids, one pair at a time (influence_far, the first round's) against the
+// structure-of-arrays loop (FarFieldPanels::row, AVX2/FMA where the CPU has them), one thread,
+// alternating three times in this run.
+void run_far_rows() {
+  const Vehicle v = sphere(70, false);
+  const Mesh mesh = panelize(v, Profile(v));
+  const std::vector<FlatPanel>& flat = mesh.flat_panels();
+  std::vector<PanelMultipole> moments;
+  for (const FlatPanel& f : flat) moments.push_back(panel_multipole(f));
+  const FarFieldPanels soa(flat, AssemblyOptions{}.far_field_ratio);
+  const int n = mesh.size(), rows = 400;
+  std::vector<double> source(n), dipole(n);
+  double sink_pairs = 0.0, sink_rows = 0.0, worst = 0.0;
+  for (int round = 0; round < 3; ++round) {
+    auto t0 = Clock::now();
+    for (int i = 0; i < rows; ++i) {
+      const Eigen::Vector3d& p = mesh.panel(i * (n / rows)).centroid;
+      for (int j = 0; j < n; ++j) {
+        const Influence c = influence_far(p, moments[static_cast<std::size_t>(j)]);
+        source[j] = c.source;
+        dipole[j] = c.dipole;
+      }
+      for (int j = 0; j < n; ++j)
+        if (!soa.near(p, j)) sink_pairs += source[j] + dipole[j];
+    }
+    const double pair_ns = 1e9 * seconds_since(t0) / (static_cast<double>(rows) * n);
+    t0 = Clock::now();
+    for (int i = 0; i < rows; ++i) {
+      const Eigen::Vector3d& p = mesh.panel(i * (n / rows)).centroid;
+      soa.row(p, source.data(), dipole.data());
+      for (int j = 0; j < n; ++j)
+        if (!soa.near(p, j)) sink_rows += source[j] + dipole[j];
+    }
+    const double row_ns = 1e9 * seconds_since(t0) / (static_cast<double>(rows) * n);
+    worst = std::max(worst, std::abs(sink_rows - sink_pairs) / std::abs(sink_pairs));
+    std::printf("far-field row, one thread, %d panels: per pair %.2f ns, vectorized row %.2f ns "
+                "per evaluation (%.1fx; sums differ by %.1e relative)\n",
+                n, pair_ns, row_ns, pair_ns / row_ns, worst);
+  }
+}
 
-TL_PASSIVE_OPENMP_WAIT;  // as tunnellab does
+// The half systems' solve by LU and by GMRES (1e-10) side by side, 7 right-hand sides, with the
+// wall: what the choice between them by size rests on.
+void run_solvers(int n_side) {
+  const Vehicle v = sphere(n_side, true);
+  const Mesh mesh = panelize(v, Profile(v));
+  const WallImages images(mesh);
+  const auto map = detect_mirror_symmetry(mesh);
+  if (!map) return;
+  const Eigen::MatrixXd sigma = Eigen::MatrixXd::Random(mesh.size(), 7);
+  const MirroredBieSystem s = assemble_mirrored(mesh, images, *map, split_even_odd(*map, sigma));
+  for (int round = 0; round < 2; ++round) {
+    auto t0 = Clock::now();
+    const SolveResult lu_e = DenseLuSolver().solve(s.even.matrix, s.even.rhs);
+    const SolveResult lu_o = DenseLuSolver().solve(s.odd.matrix, s.odd.rhs);
+    const double lu_s = seconds_since(t0);
+    t0 = Clock::now();
+    const SolveResult gm_e = GmresSolver(1e-10).solve(s.even.matrix, s.even.rhs);
+    const SolveResult gm_o = GmresSolver(1e-10).solve(s.odd.matrix, s.odd.rhs);
+    const double gm_s = seconds_since(t0);
+    const double diff = std::max((gm_e.x - lu_e.x).norm() / lu_e.x.norm(),
+                                 (gm_o.x - lu_o.x).norm() / lu_o.x.norm());
+    std::printf("half systems of the %d-panel sphere with the wall (%ld + %ld unknowns, 7 rhs): "
+                "LU %.3f s, GMRES %.3f s (%d + %d iterations; %.1fx; solutions differ by %.1e)\n",
+                mesh.size(), static_cast<long>(s.even.matrix.rows()),
+                static_cast<long>(s.odd.matrix.rows()), lu_s, gm_s, gm_e.iterations,
+                gm_o.iterations, lu_s / gm_s, diff);
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // --quick: the sizes up to ~2000 panels; --exact-up-to N: compare with the exact dense path
@@ -159,8 +235,9 @@ int main(int argc, char** argv) {
         "'exact' is the full dense system with exact kernels in the same run\n");
     std::printf("threads: %d OpenMP, %u hardware; OMP_WAIT_POLICY=%s\n", omp_get_max_threads(),
                 std::thread::hardware_concurrency(),
-                std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(PASSIVE)");
+                std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(unset)");
     run_kernels();
+    run_far_rows();
     std::printf("%-22s %6s %7s %8s %8s %7s %8s %7s %8s %9s %8s %8s %8s %8s\n", "case", "panels",
                 "mesh s", "assem s", "solve s", "post s", "total s", "peak GB", "residual", "Cs",
                 "exact s", "speed-up", "dCs", "dm/m");
@@ -173,6 +250,7 @@ int main(int argc, char** argv) {
       run("sphere, gap/D 0.1", sphere(sizes[i], true), exact);
     }
     run_sweep();
+    for (const int side : {30, 45, 70}) run_solvers(side);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_biem: %s\n", e.what());
     return 1;
