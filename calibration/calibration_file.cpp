@@ -16,15 +16,8 @@ constexpr const char* kFormat = "tunnellab-calibration";
 constexpr int kVersion = 2;        // written: the payload's SHA-256
 constexpr int kLegacyVersion = 1;  // still read: the payload's FNV-1a (legacy_checksum.hpp)
 
-// payload.dump() is canonical (nlohmann::json sorts keys and writes the shortest round-trip
-// numbers), so the same payload always has the same sum.
-std::string payload_checksum(const nlohmann::json& payload) {
-  return "sha256:" + sha256_hex(payload.dump());
-}
-
 bool checksum_matches(int version, const nlohmann::json& payload, const std::string& checksum) {
-  if (version == kLegacyVersion) return legacy_v1_checksum_matches(payload.dump(), checksum);
-  return payload_checksum(payload) == checksum;
+  return payload_checksum(payload, version) == checksum;
 }
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
@@ -69,6 +62,13 @@ Load6 load6_field(const nlohmann::json& j, const char* key, const std::string& s
 }
 
 }  // namespace
+
+// payload.dump() is canonical (nlohmann::json sorts keys and writes the shortest round-trip
+// numbers), so the same payload always has the same sum.
+std::string payload_checksum(const nlohmann::json& payload, int version) {
+  if (version == kLegacyVersion) return legacy_v1_checksum(payload.dump());
+  return "sha256:" + sha256_hex(payload.dump());
+}
 
 CalibrationFile make_calibration_file(LoadCases cases, LoadUnits units, std::string source) {
   CalibrationFile f;

@@ -29,6 +29,9 @@ CalibrationFile make_calibration_file(LoadCases cases, LoadUnits units, std::str
 // shortest round-trip numbers), so any edit of the payload is detected. Version-1 files (an
 // FNV-1a checksum, "fnv1a64:<16 hex>") are still read and checked (legacy_checksum.hpp).
 nlohmann::json to_json(const CalibrationFile& file);
+// The "checksum" a file of `version` (2, or the legacy 1) carries for `payload`; what the reader
+// checks, and what a test or the fuzz target signs an edited payload with.
+std::string payload_checksum(const nlohmann::json& payload, int version = 2);
 std::string to_json_text(const CalibrationFile& file);
 
 // Refuses (tl::InputError naming `source_name` and the field) a document of another format, a

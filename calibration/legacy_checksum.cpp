@@ -7,7 +7,7 @@
 
 namespace tl::calibration {
 
-bool legacy_v1_checksum_matches(std::string_view payload_dump, std::string_view checksum) {
+std::string legacy_v1_checksum(std::string_view payload_dump) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char c : payload_dump) {
     h ^= c;
@@ -15,7 +15,7 @@ bool legacy_v1_checksum_matches(std::string_view payload_dump, std::string_view 
   }
   char buf[32];
   std::snprintf(buf, sizeof buf, "fnv1a64:%016" PRIx64, h);
-  return checksum == buf;
+  return buf;
 }
 
 }  // namespace tl::calibration

@@ -27,14 +27,26 @@ Sequence parse_sequence(TomlTable& t, int index) {
   for (const char* key : {"direction", "arm", "weights"})
     if (!t.has(key)) t.fail(key, "is missing");
   s.direction = *t.vector3("direction");
-  const double norm = s.direction.norm();
+  // stableNorm: the squares of [1e300, 1e300, 0] overflow and those of [1e-200, 0, 0] vanish,
+  // yet both are directions.
+  const double norm = s.direction.stableNorm();
   if (norm == 0.0) t.fail("direction", "must not be zero");
   s.direction /= norm;
   s.arm = *t.vector3("arm");
   s.weights = *t.numbers("weights");
   if (s.weights.empty()) t.fail("weights", "is empty");
-  for (double w : s.weights)
-    if (w <= 0.0) t.fail("weights", "weights must be positive (a pull reverses by its direction)");
+  for (std::size_t k = 0; k < s.weights.size(); ++k) {
+    const double w = s.weights[k];
+    if (w <= 0.0)
+      t.fail("weights", "weights must be positive (a pull reverses by its direction)");
+    // The moment r × w·d of a huge weight at a huge arm overflows; a case whose load is not a
+    // number could be neither hung nor fitted.
+    if (!applied_load(s, w).allFinite())
+      throw InputError(t.file(), t.line("weights", k), t.field("weights"),
+                       "the load of weight " + format_weight(w) + " at arm [" +
+                           format_weight(s.arm.x()) + ", " + format_weight(s.arm.y()) + ", " +
+                           format_weight(s.arm.z()) + "] is not a finite number");
+  }
   if (auto rows = t.number_rows("readings", 6)) {
     if (rows->size() != s.weights.size())
       t.fail("readings",

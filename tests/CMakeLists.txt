@@ -18,6 +18,13 @@ function(tl_add_test name)
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
+# tl_fuzz_target(NAME): a libFuzzer target with AddressSanitizer and UBSan (clang only; each
+# suite adds its fuzz/ folder only under clang, and ./run fuzz runs every fuzz_* it finds).
+function(tl_fuzz_target name)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endfunction()
+
 # The suites in the order of the tree they test; support/ is what several of them share.
 add_subdirectory(support)
 add_subdirectory(common)

@@ -11,3 +11,7 @@ tl_add_test(calibration_tests
     test_reduction.cpp
   LIBS tl_calibration tl_sha256
   LABELS unit)
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(fuzz)
+endif()

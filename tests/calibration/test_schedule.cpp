@@ -1,5 +1,6 @@
 // The TOML schedule: f = (w·d, r × w·d), the Table 5.2 example calibrates, bad files are named.
 #include <gmock/gmock.h>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "calibration/matrix_fit.hpp"
@@ -121,6 +122,27 @@ TEST(Schedule, UnknownKeysAreRefusedWithTheKeyTheyResemble) {
               HasSubstr("s.toml:3: units.lenght: unknown key (did you mean 'length'?)"));
   EXPECT_THAT(parse_error("sequences = 3\n" + seq + "weights = [1]\n"),
               HasSubstr("s.toml:1: sequences: unknown key (did you mean 'sequence'?)"));
+}
+
+// Found by fuzz_schedule: the squares of a huge direction overflowed, so it was "normalised" to
+// (0, 0, 0) and every case of the sequence applied no load at all.
+TEST(Schedule, AHugeOrTinyDirectionIsStillAUnitPull) {
+  for (const char* d : {"[1e300, 1e300, 0]", "[1e-200, 0, 1e-200]"}) {
+    const auto s = parse_schedule(std::string("[[sequence]]\ndirection = ") + d +
+                                  "\narm = [0, 0, 10]\nweights = [5]\n");
+    // Both are the direction (1, 0, 1)/√2 or (1, 1, 0)/√2: one division off a unit vector.
+    EXPECT_NEAR(s.sequences[0].direction.norm(), 1.0, 1e-15) << d;
+    EXPECT_NEAR(s.sequences[0].direction.maxCoeff(), std::sqrt(0.5), 1e-15) << d;
+  }
+}
+
+// Found by fuzz_schedule: weight × arm overflowed to an infinite moment, which the schedule
+// planned as a load case to hang.
+TEST(Schedule, AWeightWhoseLoadOverflowsIsRefusedNamingItsLine) {
+  EXPECT_THAT(parse_error("[[sequence]]\nname = \"a\"\ndirection = [1, 0, 0]\n"
+                          "arm = [0, 1e300, 10]\nweights = [\n  1,\n  1e300,\n]\n"),
+              HasSubstr("s.toml:7: sequence 'a'.weights: the load of weight 1e+300 at arm "
+                        "[0, 1e+300, 10] is not a finite number"));
 }
 
 TEST(Schedule, ReadingCountMustMatchTheCases) {

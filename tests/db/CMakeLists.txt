@@ -10,3 +10,7 @@ tl_add_test(test_db_kill SOURCES test_kill.cpp LIBS tl_db_fixtures)
 target_compile_definitions(test_db_kill PRIVATE TL_KILLS=30)
 tl_add_test(test_db_kill_heavy SOURCES test_kill.cpp LIBS tl_db_fixtures LABELS heavy)
 target_compile_definitions(test_db_kill_heavy PRIVATE TL_KILLS=400)
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(fuzz)
+endif()

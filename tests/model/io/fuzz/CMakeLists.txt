@@ -9,7 +9,6 @@ list(TRANSFORM TL_FUZZ_GEOMETRY_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/model/)
 
 foreach(target fuzz_inp_reader fuzz_toml_vehicle)
   add_executable(${target} ${target}.cpp ${TL_FUZZ_GEOMETRY_SOURCES})
-  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
-  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  tl_fuzz_target(${target})
   target_link_libraries(${target} PRIVATE tl_common Eigen3::Eigen tomlplusplus::tomlplusplus)
 endforeach()
