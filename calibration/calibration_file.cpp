@@ -205,7 +205,9 @@ CalibrationFile parse_calibration(std::string_view text, const std::string& sour
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double ("1e99999") found by
+    // fuzz_calibration_file: either way the text is not a calibration file.
     throw InputError(source, 0, "", std::string("not valid JSON: ") + e.what());
   }
   return from_json(doc, source);

@@ -113,6 +113,15 @@ TEST(CalibrationFile, TruncatedOrForeignFilesAreRefused) {
   EXPECT_THAT(refusal(doc.dump()), HasSubstr("cal.json"));
 }
 
+// Found by fuzz_calibration_file: a number beyond a double is nlohmann's out_of_range, not its
+// parse_error, and escaped the reader as a raw library exception instead of an InputError.
+TEST(CalibrationFile, ANumberBeyondADoubleIsRefusedNamingTheFile) {
+  std::string text = to_json_text(testing::sample_calibration_file());
+  const auto at = text.find("\"readings\": [") + std::string("\"readings\": [").size();
+  text.insert(at, "-3.4e34617061219461, ");
+  EXPECT_THAT(refusal(text), HasSubstr("cal.json: not valid JSON"));
+}
+
 TEST(CalibrationFile, IsWrittenAsVersion2WithASha256Checksum) {
   const auto doc = to_json(testing::sample_calibration_file());
   EXPECT_EQ(doc["version"], 2);
