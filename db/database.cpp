@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
@@ -278,14 +279,25 @@ CheckReport Database::check() const {
         elements.reset();
         elements.bind(1, calibrations.getColumn(0).getInt64());
         int count = 0;
+        std::string outside;  // an element no 6×6 matrix has, in a damaged or hostile file
         while (elements.executeStep()) {
-          m(elements.getColumn(0).getInt(), elements.getColumn(1).getInt()) =
-              elements.getColumn(2).getDouble();
+          const auto i = static_cast<Eigen::Index>(elements.getColumn(0).getInt64());
+          const auto j = static_cast<Eigen::Index>(elements.getColumn(1).getInt64());
+          if (i < 0 || i > 5 || j < 0 || j > 5) {
+            std::ostringstream at;  // a stream: GCC 12 warns falsely (-Wrestrict) on "(" + ...
+            at << '(' << i << ", " << j << ')';
+            outside = at.str();
+            continue;
+          }
+          m(i, j) = elements.getColumn(2).getDouble();
           ++count;
         }
         const std::string name = "calibration " + calibrations.getColumn(0).getString() + " (" +
                                  calibrations.getColumn(1).getString() + ")";
-        if (count != 36)
+        if (!outside.empty())
+          report.checksum_problems.push_back(name + ": matrix has an element at " + outside +
+                                             ", outside rows and columns 0 to 5");
+        else if (count != 36)
           report.checksum_problems.push_back(name + ": matrix has " + std::to_string(count) +
                                              " of its 36 elements");
         else if (calibration_checksum(m, calibrations.getColumn(2).getString()) !=

@@ -64,6 +64,9 @@ RigConfig parse_rig(TomlTable t) {
     cal.sigma_u0 = tc->get_or("sigma_offset", 0.0) * su;
     rig.rpm_sigma = tc->get_or("rpm_sigma", rig.rpm_sigma);
     if (!(cal.k > 0)) tc->fail("per_rpm", "must be positive: the speed grows with the RPM");
+    // Standard uncertainties: a negative one would silently count as its square.
+    for (const char* key : {"sigma_per_rpm", "sigma_offset", "rpm_sigma"})
+      if (tc->get_or(key, 0.0) < 0) tc->fail(key, "must not be negative");
     tc->finish();
     rig.tunnel = cal;
   }
@@ -80,7 +83,11 @@ MockSettings parse_mock(std::optional<TomlTable> t, const RigConfig& rig) {
   c.seed = static_cast<std::uint64_t>(t->get_or<std::int64_t>("seed", 1));
   c.bits = t->get_or("bits", c.bits);
   if (c.bits < 8 || c.bits > 24) t->fail("bits", "expected a converter resolution of 8 to 24 bits");
-  if (auto v = t->optional<double>("noise_v")) c.noise_v.setConstant(*v);
+  if (auto v = t->optional<double>("noise_v")) {
+    // A σ below zero is no noise model (and breaks std::normal_distribution's precondition).
+    if (*v < 0) t->fail("noise_v", "must not be negative (the standard deviation of the noise)");
+    c.noise_v.setConstant(*v);
+  }
   if (auto v = t->optional<double>("drift_v_per_s")) c.drift_v_per_s.setConstant(*v);
   c.hum_v = t->get_or("hum_v", c.hum_v);
   c.hum_hz = t->get_or("hum_hz", c.hum_hz);

@@ -1,9 +1,11 @@
 // Parsing session scripts: every key checked, every error with its file, line and key.
 #include "session/script.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "model/geometry/panel_count.hpp"
 #include "common/read_file.hpp"
@@ -85,6 +87,13 @@ PointPlan parse_point(TomlTable& p, const RigConfig& rig, std::optional<double> 
     if (!rig.tunnel)
       p.fail("rpm", "an RPM needs the rig's tunnel calibration ([rig.tunnel] per_rpm)");
     if (!(*r > 0)) p.fail("rpm", "must be positive");
+    // The speed the tunnel will run at: an offset below zero or a huge RPM would give the point
+    // a speed no reduction can use, found only when the session reaches it.
+    const double u = rig.tunnel->speed(*r);
+    if (!(std::isfinite(u) && u > 0))
+      p.fail("rpm", "the rig's tunnel calibration ([rig.tunnel]) gives " +
+                        short_number(u / rig.speed_unit.to_mps) + " " + rig.speed_unit.name +
+                        " at this RPM; expected a positive speed");
     plan.rpm = *r;
   }
   if (plan.speed && plan.rpm) p.fail("rpm", "give either speed or rpm, not both");

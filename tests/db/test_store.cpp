@@ -133,6 +133,21 @@ TEST_F(StoreTest, CheckFindsATamperedCalibrationAndGeometry) {
   EXPECT_FALSE(report.ok());
 }
 
+// The schema's CHECK keeps row and col in 0..5, but a damaged or hostile file need not obey it
+// (SQLite checks constraints on writing, not on reading): `db check` wrote such an element past
+// the end of its 6×6 matrix (a stack overflow under AddressSanitizer, fuzz_db_check's input).
+TEST_F(StoreTest, CheckReportsAMatrixElementOutsideSixBySixWithoutWritingIt) {
+  auto& sql = store.database().sql();
+  sql.exec("PRAGMA ignore_check_constraints = ON");
+  sql.exec("UPDATE calibration_matrix SET row = 100000 WHERE row = 5 AND col = 5");
+  sql.exec("PRAGMA ignore_check_constraints = OFF");
+  const auto report = store.database().check();
+  ASSERT_EQ(report.checksum_problems.size(), 1u);
+  EXPECT_THAT(report.checksum_problems[0],
+              HasSubstr("matrix has an element at (100000, 5), outside rows and columns 0 to 5"));
+  EXPECT_FALSE(report.ok());
+}
+
 TEST_F(StoreTest, InconsistentRawScansAreRefusedAndNothingIsStored) {
   auto short_raw = testing::make_point(ids.run, 1);
   short_raw.raw.counts.pop_back();

@@ -79,6 +79,39 @@ TEST(SessionScript, BadValuesAreExplained) {
             std::string::npos);
 }
 
+// A point set by RPM runs at the speed the rig's tunnel calibration gives; one that is not a
+// positive number is refused where the point is written, not when the session reaches it.
+TEST(SessionScript, AnRpmWhoseSpeedIsNotPositiveIsRefusedNamingItsLine) {
+  const std::string run = "[run]\nvehicle = \"v.toml\"\n[[run.point]]\ngap_over_d = 0.2\n";
+  // U = 0.01·10 − 100 ft/s = −99.9 ft/s.
+  const std::string below = error_of("[session]\nkind = \"run\"\n[rig.tunnel]\nper_rpm = 0.01\n"
+                                     "offset = -100\n" + run + "rpm = 10\n");
+  EXPECT_NE(below.find("/lab/s.toml:10: run.point[0].rpm: the rig's tunnel calibration ([rig.tunnel]) "
+                       "gives -99.9 ft/s at this RPM; expected a positive speed"),
+            std::string::npos)
+      << below;
+  // 1e300 ft/s per RPM at 1e300 RPM overflows.
+  const std::string huge = error_of("[session]\nkind = \"run\"\n[rig.tunnel]\nper_rpm = 1e300\n" +
+                                    run + "rpm = 1e300\n");
+  EXPECT_NE(huge.find("s.toml:9: run.point[0].rpm: the rig's tunnel calibration"), std::string::npos) << huge;
+}
+
+// A standard deviation below zero is no noise model and no uncertainty.
+TEST(SessionScript, NegativeSigmasOfTheRigAreRefused) {
+  const std::string tare = "[tare]\nspeeds = [4, 8, 12]\n";
+  const std::string noise =
+      error_of("[session]\nkind = \"tare\"\n[rig.mock]\nnoise_v = -0.002\n" + tare);
+  EXPECT_NE(noise.find("/lab/s.toml:4: rig.mock.noise_v: must not be negative"), std::string::npos)
+      << noise;
+  for (const char* key : {"sigma_per_rpm", "sigma_offset", "rpm_sigma"}) {
+    const std::string msg = error_of("[session]\nkind = \"tare\"\n[rig.tunnel]\nper_rpm = 0.03\n" +
+                                     std::string(key) + " = -1\n" + tare);
+    EXPECT_NE(msg.find("/lab/s.toml:5: rig.tunnel." + std::string(key) + ": must not be negative"),
+              std::string::npos)
+        << msg;
+  }
+}
+
 TEST(SessionScript, TheRigIsReadInItsUnits) {
   auto s = parse_session_script(R"([session]
 kind = "tare"

@@ -35,15 +35,20 @@ void require_finite(const Eigen::DenseBase<Derived>& m, const std::string& what)
   if (!m.derived().allFinite()) violated(what + " is not finite");
 }
 
-// A folder of this process's own (several fuzz jobs may run at once), made on first use.
+// A folder of this process's own (several fuzz jobs may run at once), made on first use and
+// removed when the fuzzer exits normally (after a finding it stays, with the files it held).
 inline const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() /
-             ("tl-fuzz-" + std::to_string(static_cast<long>(::getpid())));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Scratch {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("tl-fuzz-" + std::to_string(static_cast<long>(::getpid())));
+    Scratch() { std::filesystem::create_directories(path); }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Scratch dir;
+  return dir.path;
 }
 
 // The corpus libFuzzer writes to (the first folder on its command line), for a target that
