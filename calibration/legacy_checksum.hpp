@@ -12,8 +12,7 @@ namespace tl::calibration {
 // stores its calibrations as such documents; their sum can only be checked by FNV-1a, and a
 // calibration must never be lost. Only payload_checksum calls this, only for version 1: nothing
 // writes FNV-1a any more (tests sign version-1 payloads with it). Delete it when no version-1
-// file or database is left.
-// "fnv1a64:<16 hex>" of the payload's dump, compared by the reader with the file's "checksum".
+// file or database is left. Returns "fnv1a64:<16 hex>" of the payload's dump.
 std::string legacy_v1_checksum(std::string_view payload_dump);
 
 }  // namespace tl::calibration
