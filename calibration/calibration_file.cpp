@@ -16,15 +16,8 @@ constexpr const char* kFormat = "tunnellab-calibration";
 constexpr int kVersion = 2;        // written: the payload's SHA-256
 constexpr int kLegacyVersion = 1;  // still read: the payload's FNV-1a (legacy_checksum.hpp)
 
-// payload.dump() is canonical (nlohmann::json sorts keys and writes the shortest round-trip
-// numbers), so the same payload always has the same sum.
-std::string payload_checksum(const nlohmann::json& payload) {
-  return "sha256:" + sha256_hex(payload.dump());
-}
-
 bool checksum_matches(int version, const nlohmann::json& payload, const std::string& checksum) {
-  if (version == kLegacyVersion) return legacy_v1_checksum_matches(payload.dump(), checksum);
-  return payload_checksum(payload) == checksum;
+  return payload_checksum(payload, version) == checksum;
 }
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
@@ -69,6 +62,13 @@ Load6 load6_field(const nlohmann::json& j, const char* key, const std::string& s
 }
 
 }  // namespace
+
+// payload.dump() is canonical (nlohmann::json sorts keys and writes the shortest round-trip
+// numbers), so the same payload always has the same sum.
+std::string payload_checksum(const nlohmann::json& payload, int version) {
+  if (version == kLegacyVersion) return legacy_v1_checksum(payload.dump());
+  return "sha256:" + sha256_hex(payload.dump());
+}
 
 CalibrationFile make_calibration_file(LoadCases cases, LoadUnits units, std::string source) {
   CalibrationFile f;
@@ -205,7 +205,9 @@ CalibrationFile parse_calibration(std::string_view text, const std::string& sour
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double ("1e99999") found by
+    // fuzz_calibration_file: either way the text is not a calibration file.
     throw InputError(source, 0, "", std::string("not valid JSON: ") + e.what());
   }
   return from_json(doc, source);
