@@ -12,7 +12,9 @@
 #include "model/geometry/profile.hpp"
 #include "model/prediction/prediction.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
+#include "tests/model/reference/mfs_spheroid.hpp"
 #include "tests/model/reference/sphere_wall.hpp"
+#include "tests/model/reference/spheroid_values.hpp"
 #include "tests/model/spheroid_mesh.hpp"
 
 namespace tl::model {
@@ -87,6 +89,67 @@ TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
     EXPECT_LT(b.total, -2.0 * sagitta);  // 6 % low at 24, 1.5 % at 48 (was)
     EXPECT_LT(std::abs(a.total), 0.5 * sagitta);
     EXPECT_LT(std::abs(a.integration), 0.6 * sagitta);
+  }
+}
+
+// The L/D 6 spheroid (D = 1, centre (3, 0, 0)) at gap/D 0.2 against the MFS's own surface field:
+// the same three stages, plus the integration with the exact velocity and the true normals
+// (what the panel's flat normal costs).
+struct SpheroidBreakdown {
+  double integration, integration_true_normal, gradient, total;
+};
+
+SpheroidBreakdown spheroid_breakdown(int nt, int nx, const reference::MfsResult& exact,
+                                     double cs_exact) {
+  const double gap = 0.2, a = 3.0, b = 0.5, q = 0.5 * 1000.0, s = kPi * b * b;
+  Vehicle v;
+  v.shape = Spheroid{2 * a, 2 * b};
+  v.pivot = Vector3d(a, 0.0, 0.0);
+  v.nt = nt;
+  v.nx = nx;
+  v.placement.gap_over_d = gap;
+  const Profile profile(v);
+  const Mesh mesh = panelize(v, profile);
+  PredictOptions o;
+  o.reference = reference_for(profile);
+  o.added_mass = false;
+  const Prediction p = predict(mesh, flow_for(v), o);
+  std::vector<Vector3d> v_exact(mesh.size());
+  Eigen::VectorXd phi_exact(mesh.size());
+  double fz_true_normal = 0.0;
+  for (int i = 0; i < mesh.size(); ++i) {
+    const Vector3d c = mesh.panel(i).centroid;
+    v_exact[i] = Vector3d::UnitX() + exact.perturbation_velocity(c);
+    phi_exact(i) = exact.potential(c);
+    // The spheroid's outward normal at c: the gradient of (x − a)²/a² + (y² + z²)/b².
+    const Vector3d n = Vector3d((c.x() - a) / (a * a), c.y() / (b * b), c.z() / (b * b)).normalized();
+    fz_true_normal += q * v_exact[i].squaredNorm() * mesh.panel(i).surface_area * n.z();
+  }
+  auto cs_of = [&](const std::vector<Vector3d>& vel) {
+    return -pressure_loads(mesh, vel, 1.0, 1000.0).force.z() / (q * s) / cs_exact - 1.0;
+  };
+  return {cs_of(v_exact), -fz_true_normal / (q * s) / cs_exact - 1.0,
+          cs_of(surface_velocity(mesh, phi_exact, Vector3d::UnitX())),
+          p.coefficients.cs / cs_exact - 1.0};
+}
+
+TEST(AccuracyDiagnosis, SpheroidNearTheWallStageByStage) {
+  const reference::SpheroidNearWall& ref = reference::kSpheroidNearWall[2];
+  ASSERT_EQ(ref.gap_over_d, 0.2);
+  const double h = 0.5 + 0.2 * 1.0;  // wall below the axis: b + gap
+  reference::MfsOptions mo;
+  mo.rings = 96;
+  mo.around = 12;
+  const reference::MfsResult exact =
+      reference::mfs_spheroid({3.0, 0.5, Vector3d(3.0, 0.0, 0.0), 0.0}, h, mo);
+  std::printf("MFS %d sources: Cs %.7f (table %.7f), boundary residual %.1e\n", exact.sources,
+              exact.cs, ref.cs, exact.boundary_residual);
+  for (const auto& [nt, nx] : {std::pair{20, 80}, std::pair{40, 80}}) {
+    const SpheroidBreakdown d = spheroid_breakdown(nt, nx, exact, ref.cs);
+    std::printf("L/D 6 gap/D 0.2 %2dx%2d: Cs error: exact V -> integration %+.3f %% (true normals "
+                "%+.3f %%), exact phi -> gradient -> integration %+.3f %%, prediction %+.3f %%\n",
+                nt, nx, 100 * d.integration, 100 * d.integration_true_normal, 100 * d.gradient,
+                100 * d.total);
   }
 }
 

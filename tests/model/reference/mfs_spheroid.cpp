@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -133,6 +134,34 @@ MfsResult mfs_spheroid(const Spheroid& body, std::optional<double> wall_height,
   out.k_surge = m_surge / volume;
   out.k_heave = m_heave / volume;
   out.k_pitch = m_pitch / (volume * (body.a * body.a + body.b * body.b) / 5.0);
+  struct Stream {
+    Sources src;
+    Eigen::VectorXd q;
+  };
+  const auto stream = std::make_shared<const Stream>(Stream{src, q.col(0)});
+  auto evaluate = [stream](const Vector3d& p, double* phi, Vector3d* grad) {
+    *phi = 0.0;
+    grad->setZero();
+    for (int j = 0; j < stream->q.size(); ++j) {
+      double v;
+      Vector3d g;
+      influence(stream->src, j, p, &v, &g);
+      *phi += stream->q(j) * v;
+      *grad += stream->q(j) * g;
+    }
+  };
+  out.potential = [evaluate](const Vector3d& p) {
+    double phi;
+    Vector3d grad;
+    evaluate(p, &phi, &grad);
+    return phi;
+  };
+  out.perturbation_velocity = [evaluate](const Vector3d& p) {
+    double phi;
+    Vector3d grad;
+    evaluate(p, &phi, &grad);
+    return grad;
+  };
   return out;
 }
 

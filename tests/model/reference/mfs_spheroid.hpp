@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 
 #include "tests/model/reference/quadrature.hpp"
@@ -44,6 +45,11 @@ struct MfsResult {
   double k_surge = 0.0, k_heave = 0.0, k_pitch = 0.0;
   double boundary_residual = 0.0;
   int sources = 0;  // unknowns (source pairs)
+  // The stream's perturbation potential φ and its gradient ∇φ anywhere in the fluid or on the
+  // surface (the total velocity is U + ∇φ): for feeding each stage of the panel code the exact
+  // answer. They hold the sources and strengths, so they outlive the call.
+  std::function<double(const Eigen::Vector3d&)> potential;
+  std::function<Eigen::Vector3d(const Eigen::Vector3d&)> perturbation_velocity;
 };
 
 // wall_height: the wall is at z = −h (h from the body's centre, which is body.centre's z + h
