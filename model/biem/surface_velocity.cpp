@@ -31,6 +31,22 @@ std::vector<int> gradient_stencil(const Mesh& mesh, int k, int l) {
   return out;
 }
 
+namespace {
+
+// Centred differences in the grid index of anything indexed by panel: of order 4 (five points)
+// where `wide`, else of order 2. The index is the mesh's own smooth parametrization of the
+// surface (uniform in angle around, the profile's spacing along), so the same difference of the
+// centroids and of φ gives the surface's tangent and φ's derivative consistently.
+template <class Value>
+Value index_derivative(const Mesh& mesh, int k, int l, int dk, int dl, bool wide,
+                       const auto& value_at) {
+  auto at = [&](int s) { return value_at(mesh.index(k + s * dk, l + s * dl)); };
+  if (wide) return Value((8.0 * (at(1) - at(-1)) - (at(2) - at(-2))) / 12.0);
+  return Value(0.5 * (at(1) - at(-1)));
+}
+
+}  // namespace
+
 SurfaceGradient surface_gradient(const Mesh& mesh, const Eigen::VectorXd& phi) {
   const int n = mesh.size();
   SurfaceGradient out;
@@ -39,6 +55,25 @@ SurfaceGradient surface_gradient(const Mesh& mesh, const Eigen::VectorXd& phi) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     const int k = i / mesh.nt(), l = i % mesh.nt();
+    // Only between quadrilaterals: a pole triangle's centroid is a third of the way from the
+    // pole, not midway like a quadrilateral's, so the index is not smooth across it.
+    if (k > 1 && k < mesh.nx() - 2 && mesh.nt() >= 6) {
+      auto centroid = [&](int j) -> Vector3d { return mesh.panel(j).centroid; };
+      auto potential = [&](int j) { return phi(j); };
+      const bool wide_along = k > 2 && k < mesh.nx() - 3;
+      const Vector3d rk = index_derivative<Vector3d>(mesh, k, l, 1, 0, wide_along, centroid);
+      const Vector3d rl = index_derivative<Vector3d>(mesh, k, l, 0, 1, true, centroid);
+      const double pk = index_derivative<double>(mesh, k, l, 1, 0, wide_along, potential);
+      const double pl = index_derivative<double>(mesh, k, l, 0, 1, true, potential);
+      Eigen::Matrix2d gram;
+      gram << rk.dot(rk), rk.dot(rl), rl.dot(rk), rl.dot(rl);
+      const Eigen::Vector2d w = gram.ldlt().solve(Eigen::Vector2d(pk, pl));
+      out.gradient[i] = w(0) * rk + w(1) * rl;
+      Vector3d nrm = rk.cross(rl).normalized();
+      if (nrm.dot(mesh.panel(i).normal) < 0) nrm = -nrm;
+      out.normal[i] = nrm;
+      continue;
+    }
     const Panel& me = mesh.panel(i);
     const Vector3d nrm = me.normal;
     Vector3d t1 = me.t1 - me.t1.dot(nrm) * nrm;

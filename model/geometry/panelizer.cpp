@@ -165,8 +165,8 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   const Eigen::Vector3d& pivot = vehicle.pivot;
 
   // Corner grid in the body frame: ring k (station xs[k]), angle l; the end stations are poles.
-  // The corners start on the true surface and are then moved out so that the panels' centroids
-  // lie on it (true_surface.hpp: the cure for the panels' sagitta, docs/biem.md).
+  // The corners start on the true surface and are then moved out so that the panels straddle
+  // it (true_surface.hpp: the cure for the panels' sagitta, docs/biem.md).
   CornerGrid body{nt, nx, std::vector<Eigen::Vector3d>((nx + 1) * (nt + 1))};
   for (int k = 0; k <= nx; ++k) {
     const double a = (k == 0 || k == nx) ? 0.0 : profile.semi_axis_z(xs[k]);
@@ -178,6 +178,7 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   }
   const CornerGrid on_surface = body;
   offset_to_collocate_on_surface(profile, body);
+  straddle_surface(on_surface, body);
   // Pitched about the pivot: the same body-frame mesh at every gap and pitch.
   std::vector<Eigen::Vector3d> grid((nx + 1) * (nt + 1));
   auto at = [&](int k, int l) -> Eigen::Vector3d& { return grid[k * (nt + 1) + l]; };

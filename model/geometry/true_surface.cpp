@@ -1,4 +1,4 @@
-// Corners moved outward so the flat panels' centroids lie on the true surface; patch areas.
+// Corners moved outward so the flat panels straddle the true surface; patch areas.
 #include "model/geometry/true_surface.hpp"
 
 #include <algorithm>
@@ -140,6 +140,11 @@ double offset_to_collocate_on_surface(const Profile& profile, CornerGrid& g) {
     }
   }
   return residual;
+}
+
+void straddle_surface(const CornerGrid& on_surface, CornerGrid& collocated) {
+  for (std::size_t c = 0; c < collocated.corner.size(); ++c)
+    collocated.corner[c] = 0.5 * (on_surface.corner[c] + collocated.corner[c]);
 }
 
 }  // namespace tl::model

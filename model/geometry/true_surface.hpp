@@ -1,4 +1,4 @@
-// The panels against the true surface: corners moved so the centroids lie on it, and the
+// The panels against the true surface: corners moved out so the panels straddle it, and the
 // area of the surface each panel stands for.
 #pragma once
 
@@ -35,6 +35,17 @@ struct CornerGrid {
 // never on the placement. Returns the largest remaining |depth| over the panels, over the
 // largest panel radius.
 double offset_to_collocate_on_surface(const Profile& profile, CornerGrid& grid);
+
+// The panels the panelizer uses: every corner halfway between its place on the surface
+// (`on_surface`, the inscribed grid) and its place in `collocated` (after
+// offset_to_collocate_on_surface), so that each flat panel straddles its patch, its centroid
+// about as far inside the surface as its corners are outside. Why halfway: the BIEM's solve on
+// flat panels errs by an amount linear in where the panels sit, and measured on the sphere near
+// the wall against the image series (48 x 48, gap/D 0.1, the exact φ's gradient to 0.04 %) it
+// was −0.84 % with the corners on the surface and +0.83 % with the centroids on it; halfway it
+// is −0.04 %, and the L/D 6 spheroid near the wall, not used to choose, is then +0.06 % at
+// 40 x 80 against the MFS (docs/biem.md, "Where the error came from").
+void straddle_surface(const CornerGrid& on_surface, CornerGrid& collocated);
 
 // The signed distance along the unit vector `n` from `p` to the true surface: t with p + t n on
 // it (> 0 when p is inside), searched within |t| <= reach; 0 when the surface is not crossed.

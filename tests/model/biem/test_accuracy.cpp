@@ -10,11 +10,12 @@
 #include "model/prediction/prediction.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
 #include "tests/model/reference/sphere_wall.hpp"
+#include "tests/model/reference/spheroid_values.hpp"
 
 namespace tl::model {
 namespace {
 
-// 24 x 24 = 576 panels (the example sphere's count) at gap/D 0.1: −0.58 % against the series
+// 24 x 24 = 576 panels (the example sphere's count) at gap/D 0.1: −0.29 % against the series
 // now, −6.1 % when the corners were on the surface and the centroids a sagitta inside it
 // (docs/biem.md, "Where the error came from"). 1 % is the bound for the defaults, and
 // an inscribed mesh, a lost surface area or a wrong image fails it several times over.
@@ -34,6 +35,30 @@ TEST(Accuracy, SphereAtTheExamplesCountIsWithinOnePercentOfTheImageSeries) {
   std::printf("sphere 24x24 gap/D 0.1: Cs %.6f, series %.6f (%+.2f %%)\n", p.coefficients.cs, exact,
               100 * (p.coefficients.cs / exact - 1));
   EXPECT_NEAR(p.coefficients.cs / exact, 1.0, 0.01);
+}
+
+// examples/spheroid-6.toml's own 16 x 60 = 960 panels at gap/D 0.1 against the converged MFS.
+// It was −9.1 % low (docs/biem.md): the 3 x 3 least-squares gradient averaged the slope around
+// over the neighbouring rings, which costs (h_ξ²/3) ∂³φ/∂ξ²∂η on the spheroid's long panels.
+// Now +0.14 % (measured); 1 % is the bound for the defaults, which the old gradient
+// fails nine times over.
+TEST(Accuracy, SpheroidAtItsExampleCountIsWithinOnePercentOfTheMfs) {
+  const reference::SpheroidNearWall& ref = reference::kSpheroidNearWall[1];
+  ASSERT_EQ(ref.gap_over_d, 0.1);
+  Vehicle v;
+  v.shape = Spheroid{6.0, 1.0};
+  v.pivot = Eigen::Vector3d(3.0, 0.0, 0.0);
+  v.nt = 16;
+  v.nx = 60;
+  v.placement.gap_over_d = ref.gap_over_d;
+  const Profile profile(v);
+  PredictOptions o;
+  o.reference = reference_for(profile);
+  o.added_mass = false;
+  const Prediction p = predict(panelize(v, profile), flow_for(v), o);
+  std::printf("L/D 6 16x60 gap/D 0.1: Cs %.6f, MFS %.6f (%+.2f %%)\n", p.coefficients.cs, ref.cs,
+              100 * (p.coefficients.cs / ref.cs - 1));
+  EXPECT_NEAR(p.coefficients.cs / ref.cs, 1.0, 0.01);
 }
 
 }  // namespace

@@ -58,12 +58,13 @@ Breakdown breakdown(const Mesh& mesh, const reference::SphereNearWall& exact) {
 
 // What each stage contributes, printed for docs/biem.md ("Where the error came from"). The
 // assertions pin the diagnosis: on the inscribed mesh the centroids are a sagitta deep and the
-// whole prediction is 2–3.5 sagittas ((π/n)²) low; on the panelizer's mesh the centroids are on
-// the surface and the prediction within a third of a sagitta (measured −0.58 % at 24, −0.13 %
-// at 48). The integration alone (midpoint rule on the true patches) is second order at about
-// half a sagitta (0.48 measured: 0.6 allowed). The gradient of the exact φ alone is worse
-// (−3.7 %, −0.95 %) and is compensated by the solution's own error: printed, not asserted,
-// because it is a property of the present fit that a better one may change.
+// whole prediction about two sagittas ((π/n)²) low (−3.3 % at 24, −0.81 % at 48 measured); the
+// panelizer's panels straddle the surface, their centroids half as deep (the offset converges to
+// 1e-5 of the sagitta and the centroid is linear in the corners: 0.5 ± 0.01), and the prediction
+// is within a quarter of a sagitta (−0.29 % = 0.17 sagitta at 24, −0.04 % = 0.10 at 48 measured;
+// 0.33 and 0.19 with the centroids on the surface, +0.83 % at 48 — the solve's own error, which
+// the old gradient's −0.95 % used to hide). The integration alone (midpoint rule on the true
+// patches) is second order at about half a sagitta (0.48 measured: 0.6 allowed).
 TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
   const double gap = 0.1, R = 0.5;
   const reference::SphereNearWall exact(gap);
@@ -85,16 +86,17 @@ TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
     }
     const double sagitta = std::pow(kPi / n, 2);  // (κh)² scale of the depth
     EXPECT_GT(b.depth, 0.3 * sagitta);
-    EXPECT_LT(std::abs(a.depth), 1e-4 * sagitta);
-    EXPECT_LT(b.total, -2.0 * sagitta);  // 6 % low at 24, 1.5 % at 48 (was)
-    EXPECT_LT(std::abs(a.total), 0.5 * sagitta);
+    EXPECT_NEAR(a.depth / b.depth, 0.5, 0.01);
+    EXPECT_LT(b.total, -1.5 * sagitta);
+    EXPECT_LT(std::abs(a.total), 0.25 * sagitta);
     EXPECT_LT(std::abs(a.integration), 0.6 * sagitta);
   }
 }
 
-// The L/D 6 spheroid (D = 1, centre (3, 0, 0)) at gap/D 0.2 against the MFS's own surface field:
-// the same three stages, plus the integration with the exact velocity and the true normals
-// (what the panel's flat normal costs).
+// The L/D 6 spheroid (D = 1, centre (3, 0, 0)) at gap/D 0.2 against the MFS's own surface field
+// (at the centroids themselves, half a sagitta inside: the field is smooth there): the same
+// three stages, plus the integration with the exact velocity and the true normals (what the
+// panel's flat normal costs).
 struct SpheroidBreakdown {
   double integration, integration_true_normal, gradient, total;
 };
@@ -133,6 +135,12 @@ SpheroidBreakdown spheroid_breakdown(int nt, int nx, const reference::MfsResult&
           p.coefficients.cs / cs_exact - 1.0};
 }
 
+// Measured before this round (3 x 3 least-squares gradient, centroids on the surface), 20 x 80
+// and 40 x 80: integration −0.06 %, +0.04 %; the exact φ's gradient −8.35 %, −2.31 %; the
+// prediction −6.03 %, −1.68 %: the gradient carried the error. Now the gradient adds nothing
+// measurable to the integration (−0.09 %, +0.03 %) and the prediction is +0.09 %, +0.06 %. The
+// bounds: the gradient stage within 0.5 % (the goal for Cs, which the old gradient
+// missed by 4.6 and 17 times), and the prediction at 40 x 80 within that goal.
 TEST(AccuracyDiagnosis, SpheroidNearTheWallStageByStage) {
   const reference::SpheroidNearWall& ref = reference::kSpheroidNearWall[2];
   ASSERT_EQ(ref.gap_over_d, 0.2);
@@ -144,12 +152,19 @@ TEST(AccuracyDiagnosis, SpheroidNearTheWallStageByStage) {
       reference::mfs_spheroid({3.0, 0.5, Vector3d(3.0, 0.0, 0.0), 0.0}, h, mo);
   std::printf("MFS %d sources: Cs %.7f (table %.7f), boundary residual %.1e\n", exact.sources,
               exact.cs, ref.cs, exact.boundary_residual);
+  // The 1152-source field is the tabulated 2048-source one to the table's 2e-5 (its stated
+  // convergence), so the stages below are measured against a converged field.
+  ASSERT_NEAR(exact.cs / ref.cs, 1.0, 2e-5);
   for (const auto& [nt, nx] : {std::pair{20, 80}, std::pair{40, 80}}) {
     const SpheroidBreakdown d = spheroid_breakdown(nt, nx, exact, ref.cs);
     std::printf("L/D 6 gap/D 0.2 %2dx%2d: Cs error: exact V -> integration %+.3f %% (true normals "
                 "%+.3f %%), exact phi -> gradient -> integration %+.3f %%, prediction %+.3f %%\n",
                 nt, nx, 100 * d.integration, 100 * d.integration_true_normal, 100 * d.gradient,
                 100 * d.total);
+    EXPECT_LT(std::abs(d.gradient), 0.005);
+    if (nt == 40) {
+      EXPECT_LT(std::abs(d.total), 0.005);
+    }
   }
 }
 
