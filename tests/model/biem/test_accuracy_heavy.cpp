@@ -40,10 +40,10 @@ Solved run(double l_over_d, int nt, int nx, double gap, double pitch_deg) {
   return {predict(panelize(v, profile), flow_for(v), o), profile.volume()};
 }
 
-// The sphere at 48 x 48 = 2304 panels against the image series. Measured: Cs −0.13 % (gap/D
-// 0.1), −0.22 % (0.05, 0.5); the goals are 0.5 % (gap/D >= 0.1) and 2 % (0.05). The
-// added mass parallel to the wall is +0.4 % (the 0.2 % goal needs about 64 x 64), bounded here
-// at 0.6 %; it was −0.46 % on the inscribed mesh.
+// The sphere at 48 x 48 = 2304 panels against the image series. Measured: Cs −0.08 % (gap/D
+// 0.05), −0.04 % (0.1), +0.01 % (0.5); the goals are 0.5 % (gap/D >= 0.1) and 2 %
+// (0.05). The added mass parallel to the wall: +0.09 … +0.11 % against the goal of 0.2 % (it
+// was +0.4 % with the centroids on the surface and −0.46 % on the inscribed mesh).
 TEST(AccuracyHeavy, SphereNearTheWallAgainstTheImageSeries) {
   for (double gap : {0.05, 0.1, 0.5}) {
     const reference::SphereNearWall exact(gap);
@@ -53,13 +53,12 @@ TEST(AccuracyHeavy, SphereNearTheWallAgainstTheImageSeries) {
     std::printf("sphere 48x48 gap/D %.2f: Cs %.6f (series %.6f, %+.3f %%), surge m %+.3f %%\n", gap,
                 r.p.coefficients.cs, exact.cs(), 100 * cs, 100 * m);
     EXPECT_LT(std::abs(cs), gap < 0.1 ? 0.02 : 0.005);
-    EXPECT_LT(std::abs(m), 0.006);
+    EXPECT_LT(std::abs(m), 0.002);
   }
 }
 
-// Unbounded L/D 6 at 40 x 80 = 3200 panels: k1, k2 against Lamb (goal 0.5 %; measured +0.21 %
-// and +0.40 %), and the Munk moment at 5° (goal 0.5 %; measured +0.96 %, so bounded at 1.2 %:
-// the goal is not met yet at this count).
+// Unbounded L/D 6 at 40 x 80 = 3200 panels: k1, k2 against Lamb (goal 0.5 %; measured −0.15 %
+// and +0.26 %), and the Munk moment at 5° (goal 0.5 %; measured +0.05 %, was +0.96 %).
 TEST(AccuracyHeavy, SpheroidAddedMassAndMunkMomentAgainstLamb) {
   const reference::Lamb k = reference::lamb_coefficients(3.0, 0.5);
   const Solved flat = run(6.0, 40, 80, 0.0, 0.0);
@@ -73,15 +72,13 @@ TEST(AccuracyHeavy, SpheroidAddedMassAndMunkMomentAgainstLamb) {
               100 * k2, 100 * cm);
   EXPECT_LT(std::abs(k1), 0.005);
   EXPECT_LT(std::abs(k2), 0.005);
-  EXPECT_LT(std::abs(cm), 0.012);
+  EXPECT_LT(std::abs(cm), 0.005);
 }
 
-// The spheroids near the wall at 40 x 80 (L/D 6) and 40 x 100 (L/D 8) against the MFS. The
-// issue's goal (0.5 % at gap/D >= 0.1) is NOT met yet: measured −1.6 % at gap/D 0.1 for L/D 6
-// (it was −2.9 % on the inscribed mesh); the remaining error is set by the panels around, falls
-// more slowly than second order there (−5.7, −1.6, −0.86 % at 20, 40, 60 around) and is nearly
-// the same fraction at every gap (−1.5 … −1.8 % for all cases here). Bounded at 2.5 % (4 % at
-// gap/D 0.05, whose goal is 2 %) so that a regression shows; docs/biem.md has the table.
+// The spheroids near the wall at 40 x 80 (L/D 6) and 40 x 100 (L/D 8) against the MFS, at the
+// issue's goals: Cs within 0.5 % for gap/D >= 0.1 and 2 % at 0.05, Cm within 0.5 %. Measured:
+// +0.03 … +0.11 % in Cs for every case, +0.06 % in Cm at ±5° (they were −1.5 … −1.8 % in Cs
+// and +0.7 % in Cm with the 3 x 3 least-squares gradient and the centroids on the surface).
 TEST(AccuracyHeavy, SpheroidsNearTheWallAgainstTheMfs) {
   for (const reference::SpheroidNearWall& c : reference::kSpheroidNearWall) {
     if (c.gap_over_d < 0.1 && c.l_over_d == 8) continue;  // the slowest case; L/D 6 covers it
@@ -91,9 +88,9 @@ TEST(AccuracyHeavy, SpheroidsNearTheWallAgainstTheMfs) {
     std::printf("L/D %.0f 40x%d gap/D %.2f pitch %+.0f: Cs %.5f (MFS %.5f, %+.2f %%) Cm %+.5f (MFS %+.5f)\n",
                 c.l_over_d, nx, c.gap_over_d, c.pitch_deg, r.p.coefficients.cs, c.cs, 100 * cs,
                 r.p.coefficients.cm, c.cm);
-    EXPECT_LT(std::abs(cs), c.gap_over_d < 0.1 ? 0.04 : 0.025);
+    EXPECT_LT(std::abs(cs), c.gap_over_d < 0.1 ? 0.02 : 0.005);
     if (c.cm != 0.0) {
-      EXPECT_LT(std::abs(r.p.coefficients.cm / c.cm - 1.0), 0.02);
+      EXPECT_LT(std::abs(r.p.coefficients.cm / c.cm - 1.0), 0.005);
     }
   }
 }
