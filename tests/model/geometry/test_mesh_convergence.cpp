@@ -27,10 +27,10 @@ double prolate_area(double a, double b) {  // a semi-length, b radius, a > b
 TEST(Panelizer, ElongatedEllipticSectionsHoldThePolygonsVolume) {
   // The reviewer's cases (L = 10 m, D = 1 m): before, 0.5/4 was a flat plate (volume 0), 5/8
   // held 0.36 of the outline, 10/8 crossed itself and 0.1/24 went round 1.6 times. The corners
-  // start on the equal-chord polygon and are moved out until the panel centroids lie on the
-  // surface (collocation_offset.hpp), so the panels now straddle it: the volume error is of
-  // the other sign and no larger than the inscribed polygon's deficit (for a circle it is half
-  // of it: tan(π/n)/(π/n) − 1 against 1 − sin(2π/n)/(2π/n)), plus the along-body part (0.5 %).
+  // start on the equal-chord polygon and are moved out halfway to where the panel centroids
+  // would lie on the surface (true_surface.hpp), so the panels straddle it: the volume is still
+  // a little short, by less than the inscribed polygon's deficit (for a circle about a quarter
+  // of it), plus the along-body part (0.5 %).
   struct Case {
     double ratio;
     int nt;
@@ -41,8 +41,8 @@ TEST(Panelizer, ElongatedEllipticSectionsHoldThePolygonsVolume) {
     v.axis_ratio = c.ratio;
     const MeshSummary s = summary_of(v);
     const double polygon = area_ratio(c.ratio, section_angles(c.ratio, c.nt));
-    EXPECT_GT(s.volume, s.exact_volume) << c.ratio << " " << c.nt;
-    EXPECT_LT(s.volume / s.exact_volume - 1.0, 1.0 - polygon + 5e-3) << c.ratio << " " << c.nt;
+    EXPECT_LT(s.volume, s.exact_volume) << c.ratio << " " << c.nt;
+    EXPECT_LT(1.0 - s.volume / s.exact_volume, 1.0 - polygon + 5e-3) << c.ratio << " " << c.nt;
   }
   // The thesis's own file with ICODE 1, ECCENTRICITY 0.2, NT 12 (was 0.73 of the outline).
   Vehicle csdl = read_inp(TL_SOURCE_DIR "/examples/csdl666.inp", {"m", "kg/m3"});
@@ -53,8 +53,8 @@ TEST(Panelizer, ElongatedEllipticSectionsHoldThePolygonsVolume) {
   const MeshSummary s = summarize(csdl, profile, panelize(csdl, profile));
   const double polygon = area_ratio(0.2, section_angles(0.2, 12));
   EXPECT_NEAR(polygon, 0.9332, 1e-4);
-  EXPECT_GT(s.volume, s.exact_volume);
-  EXPECT_LT(s.volume / s.exact_volume - 1.0, 1.0 - polygon + 5e-3);
+  EXPECT_LT(s.volume, s.exact_volume);
+  EXPECT_LT(1.0 - s.volume / s.exact_volume, 1.0 - polygon + 5e-3);
 }
 
 TEST(Panelizer, SphereAreaAndVolumeConvergeAtSecondOrder) {
@@ -69,14 +69,17 @@ TEST(Panelizer, SphereAreaAndVolumeConvergeAtSecondOrder) {
     ea.push_back(std::abs(s.area - 4 * kPi * R * R));
     ev.push_back(std::abs(s.volume - 4.0 / 3.0 * kPi * R * R * R));
   }
-  EXPECT_NEAR(loglog_slope(n, ea), -2.0, 0.2);
+  // The straddling panels' flat area is closer still: its second-order terms nearly cancel
+  // (measured slope −4), so the area is asked for at least second order.
+  EXPECT_LT(loglog_slope(n, ea), -1.8);
   EXPECT_NEAR(loglog_slope(n, ev), -2.0, 0.2);
-  // At 64 x 64, with the centroids on the sphere, the excess is that of the polygons whose edge
-  // midpoints are on the circle, tan(π/64)/(π/64) − 1 = 8.0e-4 in each direction (the inscribed
-  // mesh was short by 1.6e-3 in each); measured 1.1e-3 in all.
-  const double gon = std::tan(kPi / 64) / (kPi / 64) - 1.0;
-  EXPECT_LT(ev.back() / (4.0 / 3.0 * kPi * R * R * R), 2 * gon);
-  EXPECT_GT(ev.back() / (4.0 / 3.0 * kPi * R * R * R), gon);
+  // At 64 x 64 the straddling mesh is short by less than the inscribed polygons' deficit in one
+  // direction, 1 − sin(2π/64)/(2π/64) = 1.6e-3 (the inscribed mesh is short by that in each
+  // direction, the centroids-on-the-surface one was long by 1.1e-3); measured 5.5e-4.
+  const double inscribed = 1.0 - std::sin(2 * kPi / 64) / (2 * kPi / 64);
+  const MeshSummary s64 = summary_of(spheroid(1.0, 1.0, 64, 64));
+  EXPECT_LT(s64.volume, 4.0 / 3.0 * kPi * R * R * R);
+  EXPECT_LT(ev.back() / (4.0 / 3.0 * kPi * R * R * R), inscribed);
   // The area the loads integrate over (Panel::surface_area, the true patches) is the sphere's
   // twenty times closer than the flat panels' total: measured −2.2e-4 at 32 x 32 against +4.4e-3.
   double surface = 0.0;
@@ -94,7 +97,7 @@ TEST(Panelizer, SpheroidsConvergeAtSecondOrderToTheirExactAreaAndVolume) {
       n.push_back(N);
       ea.push_back(std::abs(s.area - prolate_area(a, b)));
       ev.push_back(std::abs(s.volume - 4.0 / 3.0 * kPi * a * b * b));
-      EXPECT_GT(s.volume, 4.0 / 3.0 * kPi * a * b * b);  // straddling: always a little more
+      EXPECT_LT(s.volume, 4.0 / 3.0 * kPi * a * b * b);  // straddling halfway: a little less
     }
     EXPECT_NEAR(loglog_slope(n, ea), -2.0, 0.2) << "L/D " << ld;
     EXPECT_NEAR(loglog_slope(n, ev), -2.0, 0.2) << "L/D " << ld;
@@ -117,7 +120,7 @@ TEST(Panelizer, CappedCylinderConvergesToItsExactAreaAndVolume) {
   EXPECT_NEAR(loglog_slope(n, ev), -2.0, 0.2);
 }
 
-TEST(Panelizer, CsdlVolumeConvergesToItsSplineAndHolds15GonExcessAtNT15) {
+TEST(Panelizer, CsdlVolumeConvergesToItsSplineAndHoldsTheStraddling15GonAtNT15) {
   const Vehicle base = read_inp(TL_SOURCE_DIR "/examples/csdl666.inp", {"m", "kg/m3"});
   const Profile profile(base);
   const double spline_volume = profile.volume();
@@ -127,11 +130,14 @@ TEST(Panelizer, CsdlVolumeConvergesToItsSplineAndHolds15GonExcessAtNT15) {
   const Mesh mesh = panelize(v, profile);
   ASSERT_EQ(mesh.size(), 900);
   const MeshSummary s = summarize(v, profile, mesh);
-  // A regular 15-gon whose edge midpoints are on the circle (the panels' centroids are on the
-  // surface) holds tan(π/15)/(π/15) of its area; the 60 cosine-spaced stations add an
-  // along-body part of about 0.1 % (measured by refining NX alone below), hence the 0.2 % band.
-  const double gon = std::tan(kPi / 15) / (kPi / 15);
-  EXPECT_NEAR(gon, 1.0149, 5e-4);
+  // The straddling 15-gon has its corners halfway between the circle (radius R) and where the
+  // edge midpoints would be on it (R / cos(π/15)), so it holds n sin(2π/n)/(2π) · ((1 +
+  // 1/cos(π/n))/2)² of the circle's area; the 60 cosine-spaced stations add an along-body part
+  // of about 0.1 % (measured by refining NX alone below), hence the 0.2 % band.
+  const double n15 = 15;
+  const double gon = n15 * std::sin(2 * kPi / n15) / (2 * kPi) *
+                     std::pow((1.0 + 1.0 / std::cos(kPi / n15)) / 2, 2);
+  EXPECT_NEAR(gon, 0.99283, 5e-5);
   EXPECT_NEAR(s.volume / spline_volume, gon, 2e-3);
   v.nx = 600;
   EXPECT_NEAR(summary_of(v).volume / spline_volume, gon, 2e-4);  // NX -> many: the 15-gon alone

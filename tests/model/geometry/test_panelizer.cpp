@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -91,11 +92,12 @@ TEST(Panelizer, RingOrderStartsAtTheBowAndRunsAroundFromTheTop) {
   EXPECT_EQ(m.index(3, -1), m.index(3, 7));  // wraps around
 }
 
-TEST(Panelizer, EllipticSectionsAreCutIntoEqualChordsAndCollocatedOnTheSurface) {
+TEST(Panelizer, EllipticSectionsAreCutIntoEqualChordsAndStraddleTheSurface) {
   // The corners start on the equal-chord cut of each section (the thesis's ELLIPSE) and are then
-  // moved out by each panel's sagitta so that the centroids lie on the true surface
-  // (true_surface.hpp). So: equal chords on the true ellipse to rounding, and on the mesh
-  // every centroid on the surface to a small fraction of the sagitta.
+  // moved out so that each panel straddles the true surface (true_surface.hpp: halfway between
+  // the corners on it and the centroids on it). So: equal chords on the true ellipse to
+  // rounding, and on the mesh every quadrilateral's centroid inside the surface by about as
+  // much as its corners are outside it.
   Vehicle v = capped_cylinder(8, 1, 24, 40);
   v.section = Section::elliptic;
   v.axis_ratio = 0.5;
@@ -105,15 +107,22 @@ TEST(Panelizer, EllipticSectionsAreCutIntoEqualChordsAndCollocatedOnTheSurface) 
   for (int l = 1; l < 24; ++l) EXPECT_NEAR((at(phi[l + 1]) - at(phi[l])).norm(), w0, 1e-9 * w0);
   const Profile profile(v);
   const Mesh m = panelize(v, profile);
-  double worst = 0.0, sagitta = 0.0;
-  for (const Panel& p : m.panels()) {
-    const double r = (p.corners[2] - p.corners[0]).norm();
-    worst = std::max(worst, std::abs(depth_below_surface(profile, p.centroid, p.normal, r)) / r);
-    sagitta = std::max(sagitta, std::abs(depth_below_surface(profile, p.corners[0], p.normal, r)) / r);
+  double low = 1e9, high = 0.0;
+  for (int k = 1; k + 1 < m.nx(); ++k) {
+    for (int l = 0; l < m.nt(); ++l) {
+      const Panel& p = m.panel(m.index(k, l));
+      const double r = (p.corners[2] - p.corners[0]).norm();
+      const double inside = depth_below_surface(profile, p.centroid, p.normal, r);
+      double outside = 0.0;
+      for (const Eigen::Vector3d& c : p.corners) outside -= depth_below_surface(profile, c, p.normal, r) / 4;
+      if (outside < 1e-9 * r) continue;  // a flat panel on the cylinder along the axis: nothing to straddle
+      low = std::min(low, inside / outside);
+      high = std::max(high, inside / outside);
+    }
   }
-  // Measured: 2e-5 of the diagonal against corner offsets up to 1e-2 of it.
-  EXPECT_LT(worst, 1e-3 * 10);
-  EXPECT_LT(worst, 0.05 * sagitta);
+  std::printf("centroid depth over the corners' height: %.3f .. %.3f\n", low, high);
+  EXPECT_GT(low, 0.5);
+  EXPECT_LT(high, 2.0);
 }
 
 TEST(Panelizer, PositivePitchTurnsTheBowAwayFromTheWallAboutThePivot) {
