@@ -53,9 +53,11 @@ TEST_F(Reprocess, ARunRecordedWithAStaleCalibrationComesRightWithTheNewOne) {
     ASSERT_EQ(row.calibration, std::optional<db::Id>(stale.id));
     const auto want = session::testing::injected_coefficients(
         predictor, run.header.mock, row.pitch_deg, *row.cs_pred, *row.cm_pred);
-    // The stale calibration reads 11-33 % high on the cells: far outside the stated u, or the
-    // test below would prove nothing.
-    EXPECT_GT(std::abs(row.cs - want.cs), 10 * row.u_cs) << "point " << row.point;
+    // The stale calibration reads 11-33 % high on the cells: well outside the 3 u band the
+    // reprocessed values are held to below, or that check would prove nothing. 5 u, not more:
+    // at gap/D 0.8 the coarse spheroid's Cs is small and so is the stale error on it (6 u since
+    // the panel code's surface gradient was corrected, issue 10).
+    EXPECT_GT(std::abs(row.cs - want.cs), 5 * row.u_cs) << "point " << row.point;
   }
 
   const auto result = session::reprocess_run(store, recorded.id, fresh.id, {}, "");
