@@ -1,5 +1,5 @@
 // Heavy: where the panel code's error comes from, each stage fed the exact answer in turn, on
-// the inscribed mesh of before (corners on the surface) and the panelizer's (centroids on it).
+// the inscribed mesh of before (corners on the surface) and the panelizer's (straddling it).
 #include <gtest/gtest.h>
 
 #include <cmath>
