@@ -1,5 +1,5 @@
 // Heavy: where the panel code's error comes from, each stage fed the exact answer in turn, on
-// the inscribed mesh of before (corners on the surface) and the panelizer's (centroids on it).
+// the inscribed mesh of before (corners on the surface) and the panelizer's (straddling it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,9 @@
 #include "model/geometry/profile.hpp"
 #include "model/prediction/prediction.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
+#include "tests/model/reference/mfs_spheroid.hpp"
 #include "tests/model/reference/sphere_wall.hpp"
+#include "tests/model/reference/spheroid_values.hpp"
 #include "tests/model/spheroid_mesh.hpp"
 
 namespace tl::model {
@@ -56,12 +58,13 @@ Breakdown breakdown(const Mesh& mesh, const reference::SphereNearWall& exact) {
 
 // What each stage contributes, printed for docs/biem.md ("Where the error came from"). The
 // assertions pin the diagnosis: on the inscribed mesh the centroids are a sagitta deep and the
-// whole prediction is 2–3.5 sagittas ((π/n)²) low; on the panelizer's mesh the centroids are on
-// the surface and the prediction within a third of a sagitta (measured −0.58 % at 24, −0.13 %
-// at 48). The integration alone (midpoint rule on the true patches) is second order at about
-// half a sagitta (0.48 measured: 0.6 allowed). The gradient of the exact φ alone is worse
-// (−3.7 %, −0.95 %) and is compensated by the solution's own error: printed, not asserted,
-// because it is a property of the present fit that a better one may change.
+// whole prediction about two sagittas ((π/n)²) low (−3.3 % at 24, −0.81 % at 48 measured); the
+// panelizer's panels straddle the surface, their centroids half as deep (the offset converges to
+// 1e-5 of the sagitta and the centroid is linear in the corners: 0.5 ± 0.01), and the prediction
+// is within a quarter of a sagitta (−0.29 % = 0.17 sagitta at 24, −0.04 % = 0.10 at 48 measured;
+// 0.33 and 0.19 with the centroids on the surface, +0.83 % at 48 — the solve's own error, which
+// the old gradient's −0.95 % used to hide). The integration alone (midpoint rule on the true
+// patches) is second order at about half a sagitta (0.48 measured: 0.6 allowed).
 TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
   const double gap = 0.1, R = 0.5;
   const reference::SphereNearWall exact(gap);
@@ -83,10 +86,85 @@ TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
     }
     const double sagitta = std::pow(kPi / n, 2);  // (κh)² scale of the depth
     EXPECT_GT(b.depth, 0.3 * sagitta);
-    EXPECT_LT(std::abs(a.depth), 1e-4 * sagitta);
-    EXPECT_LT(b.total, -2.0 * sagitta);  // 6 % low at 24, 1.5 % at 48 (was)
-    EXPECT_LT(std::abs(a.total), 0.5 * sagitta);
+    EXPECT_NEAR(a.depth / b.depth, 0.5, 0.01);
+    EXPECT_LT(b.total, -1.5 * sagitta);
+    EXPECT_LT(std::abs(a.total), 0.25 * sagitta);
     EXPECT_LT(std::abs(a.integration), 0.6 * sagitta);
+  }
+}
+
+// The L/D 6 spheroid (D = 1, centre (3, 0, 0)) at gap/D 0.2 against the MFS's own surface field
+// (at the centroids themselves, half a sagitta inside: the field is smooth there): the same
+// three stages, plus the integration with the exact velocity and the true normals (what the
+// panel's flat normal costs).
+struct SpheroidBreakdown {
+  double integration, integration_true_normal, gradient, total;
+};
+
+SpheroidBreakdown spheroid_breakdown(int nt, int nx, const reference::MfsResult& exact,
+                                     double cs_exact) {
+  const double gap = 0.2, a = 3.0, b = 0.5, q = 0.5 * 1000.0, s = kPi * b * b;
+  Vehicle v;
+  v.shape = Spheroid{2 * a, 2 * b};
+  v.pivot = Vector3d(a, 0.0, 0.0);
+  v.nt = nt;
+  v.nx = nx;
+  v.placement.gap_over_d = gap;
+  const Profile profile(v);
+  const Mesh mesh = panelize(v, profile);
+  PredictOptions o;
+  o.reference = reference_for(profile);
+  o.added_mass = false;
+  const Prediction p = predict(mesh, flow_for(v), o);
+  std::vector<Vector3d> v_exact(mesh.size());
+  Eigen::VectorXd phi_exact(mesh.size());
+  double fz_true_normal = 0.0;
+  for (int i = 0; i < mesh.size(); ++i) {
+    const Vector3d c = mesh.panel(i).centroid;
+    v_exact[i] = Vector3d::UnitX() + exact.perturbation_velocity(c);
+    phi_exact(i) = exact.potential(c);
+    // The spheroid's outward normal at c: the gradient of (x − a)²/a² + (y² + z²)/b².
+    const Vector3d n = Vector3d((c.x() - a) / (a * a), c.y() / (b * b), c.z() / (b * b)).normalized();
+    fz_true_normal += q * v_exact[i].squaredNorm() * mesh.panel(i).surface_area * n.z();
+  }
+  auto cs_of = [&](const std::vector<Vector3d>& vel) {
+    return -pressure_loads(mesh, vel, 1.0, 1000.0).force.z() / (q * s) / cs_exact - 1.0;
+  };
+  return {cs_of(v_exact), -fz_true_normal / (q * s) / cs_exact - 1.0,
+          cs_of(surface_velocity(mesh, phi_exact, Vector3d::UnitX())),
+          p.coefficients.cs / cs_exact - 1.0};
+}
+
+// Measured before this round (3 x 3 least-squares gradient, centroids on the surface), 20 x 80
+// and 40 x 80: integration −0.06 %, +0.04 %; the exact φ's gradient −8.35 %, −2.31 %; the
+// prediction −6.03 %, −1.68 %: the gradient carried the error. Now the gradient adds nothing
+// measurable to the integration (−0.09 %, +0.03 %) and the prediction is +0.09 %, +0.06 %. The
+// bounds: the gradient stage within 0.5 % (the goal for Cs, which the old gradient
+// missed by 4.6 and 17 times), and the prediction at 40 x 80 within that goal.
+TEST(AccuracyDiagnosis, SpheroidNearTheWallStageByStage) {
+  const reference::SpheroidNearWall& ref = reference::kSpheroidNearWall[2];
+  ASSERT_EQ(ref.gap_over_d, 0.2);
+  const double h = 0.5 + 0.2 * 1.0;  // wall below the axis: b + gap
+  reference::MfsOptions mo;
+  mo.rings = 96;
+  mo.around = 12;
+  const reference::MfsResult exact =
+      reference::mfs_spheroid({3.0, 0.5, Vector3d(3.0, 0.0, 0.0), 0.0}, h, mo);
+  std::printf("MFS %d sources: Cs %.7f (table %.7f), boundary residual %.1e\n", exact.sources,
+              exact.cs, ref.cs, exact.boundary_residual);
+  // The 1152-source field is the tabulated 2048-source one to the table's 2e-5 (its stated
+  // convergence), so the stages below are measured against a converged field.
+  ASSERT_NEAR(exact.cs / ref.cs, 1.0, 2e-5);
+  for (const auto& [nt, nx] : {std::pair{20, 80}, std::pair{40, 80}}) {
+    const SpheroidBreakdown d = spheroid_breakdown(nt, nx, exact, ref.cs);
+    std::printf("L/D 6 gap/D 0.2 %2dx%2d: Cs error: exact V -> integration %+.3f %% (true normals "
+                "%+.3f %%), exact phi -> gradient -> integration %+.3f %%, prediction %+.3f %%\n",
+                nt, nx, 100 * d.integration, 100 * d.integration_true_normal, 100 * d.gradient,
+                100 * d.total);
+    EXPECT_LT(std::abs(d.gradient), 0.005);
+    if (nt == 40) {
+      EXPECT_LT(std::abs(d.total), 0.005);
+    }
   }
 }
 
