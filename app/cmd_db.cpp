@@ -11,6 +11,7 @@
 #include "common/number_format.hpp"
 #include "db/database.hpp"
 #include "db/reader.hpp"
+#include "db/recorder.hpp"
 
 namespace {
 
@@ -78,6 +79,21 @@ void check(const std::string& file) {
   if (!report.ok()) throw tl::StorageError(file + ": the check found problems (listed above)");
 }
 
+// A run's status as a person needs it: an open run is told apart from one whose recorder died.
+std::string status_text(const db::RunRecord& run) {
+  if (run.status != db::RunStatus::Open) return std::string(db::to_string(run.status));
+  switch (db::recorder_state(run.recorder)) {
+    case db::RecorderState::Alive:
+      return "open (recording)";
+    case db::RecorderState::Gone:
+      return "stopped (recorder gone)";
+    case db::RecorderState::ElsewhereOrUnknown:
+      break;
+  }
+  const std::string host = db::recorder_host(run.recorder);
+  return host.empty() ? "open" : "open (on " + host + ")";
+}
+
 void runs(const std::string& file) {
   db::Reader reader(file);
   const auto summaries = reader.run_summaries();
@@ -85,7 +101,7 @@ void runs(const std::string& file) {
     std::cout << file << ": no runs yet\n";
     return;
   }
-  std::cout << format("%5s  %-24s  %-8s  %-16s  %-24s  %7s  %-14s  %s\n", "run", "started (UTC)",
+  std::cout << format("%5s  %-24s  %-23s  %-16s  %-24s  %7s  %-14s  %s\n", "run", "started (UTC)",
                       "status", "vehicle", "calibration", "points", "operator", "notes");
   bool partial = false;
   for (const auto& s : summaries) {
@@ -94,8 +110,8 @@ void runs(const std::string& file) {
                                    ? std::to_string(s.points)
                                    : format("%d/%d", s.reduced_points, s.points);
     std::cout << format(
-        "%5lld  %-24s  %-8s  %-16s  %-24s  %7s  %-14s  %s\n", static_cast<long long>(s.run.id),
-        s.run.started_utc.c_str(), std::string(db::to_string(s.run.status)).c_str(),
+        "%5lld  %-24s  %-23s  %-16s  %-24s  %7s  %-14s  %s\n", static_cast<long long>(s.run.id),
+        s.run.started_utc.c_str(), status_text(s.run).c_str(),
         shorten(s.vehicle_name, 16).c_str(),
         (s.calibration_name.empty()
              ? std::string("-")
@@ -115,7 +131,7 @@ void points(const std::string& file, long long run_id) {
     throw tl::InputError("", 0, "--run",
                          "there is no run " + std::to_string(run_id) + " in " + file);
   const auto& run = snapshot->run;
-  std::cout << "run " << run.id << "  " << db::to_string(run.status) << "  started "
+  std::cout << "run " << run.id << "  " << status_text(run) << "  started "
             << run.started_utc << "  " << snapshot->points.size() << " points\n";
   std::cout << format("%5s  %-16s  %8s  %7s  %10s  %7s  %9s  %9s  %9s  %9s  %5s  %s\n", "seq",
                       "kind", "U [m/s]", "rpm", "height [m]", "pitch°", "gap/D", "Cs", "u(Cs)", "Cm",

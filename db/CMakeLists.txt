@@ -5,6 +5,7 @@ add_library(tl_db STATIC
   queries.cpp
   raw_blob.cpp
   reader.cpp
+  recorder.cpp
   reprocess.cpp
   records.cpp
   schema.cpp

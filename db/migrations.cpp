@@ -126,6 +126,12 @@ ALTER TABLE predictions ADD COLUMN cz_error REAL CHECK (cz_error >= 0);
 ALTER TABLE predictions ADD COLUMN error_method TEXT NOT NULL DEFAULT '';
 )sql";
 
+// v4 -> v5: the process recording a run (db/recorder.hpp), so that a run whose recorder died
+// is told from one being recorded. A run recorded before has none: '' (unknown).
+constexpr const char* kV4ToV5 = R"sql(
+ALTER TABLE runs ADD COLUMN recorder TEXT NOT NULL DEFAULT '';
+)sql";
+
 struct Step {
   int to;
   const char* description;
@@ -136,6 +142,7 @@ constexpr Step kSteps[] = {
     {2, "reductions in their own table, several per point", kV1ToV2},
     {3, "BIEM predictions", kV2ToV3},
     {4, "each prediction's discretization error", kV3ToV4},
+    {5, "the recorder of each run", kV4ToV5},
 };
 static_assert(sizeof kSteps / sizeof kSteps[0] == kSchemaVersion - 1,
               "one migration step per schema version after the first");

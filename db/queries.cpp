@@ -62,7 +62,7 @@ CalibrationRecord read_calibration(SQLite::Database& db, SQLite::Statement& s) {
 
 constexpr const char* kRunColumns =
     "SELECT id, vehicle_id, calibration_id, operator_name, notes, started_utc, finished_utc, "
-    "configuration_json, device, program_version, status FROM runs ";
+    "configuration_json, device, program_version, status, recorder FROM runs ";
 
 RunRecord read_run(SQLite::Database& db, SQLite::Statement& s) {
   RunRecord r;
@@ -77,6 +77,7 @@ RunRecord read_run(SQLite::Database& db, SQLite::Statement& s) {
   r.device = s.getColumn(8).getString();
   r.program_version = s.getColumn(9).getString();
   r.status = run_status_from_string(s.getColumn(10).getString());
+  r.recorder = s.getColumn(11).getString();
   r.fit_ids = ids(db, "SELECT fit_id FROM run_fits WHERE run_id = ? ORDER BY fit_id", r.id);
   return r;
 }

@@ -79,6 +79,9 @@ struct RunRecord {
   std::string device;           // e.g. "comedi:/dev/comedi0" or "mock"
   std::string program_version;  // filled in with tl::kVersion when empty
   RunStatus status = RunStatus::Open;
+  // The process recording it (db/recorder.hpp), filled in by the store when empty; "" for a
+  // run recorded before schema 5.
+  std::string recorder;
 };
 
 enum class PointKind { Zero, Tare, Measurement, CalibrationCase };

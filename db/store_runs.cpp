@@ -2,9 +2,13 @@
 // recorded and as reprocessed.
 #include <SQLiteCpp/Statement.h>
 
+#include <utility>
+#include <vector>
+
 #include "common/error.hpp"
 #include "db/queries.hpp"
 #include "db/raw_blob.hpp"
+#include "db/recorder.hpp"
 #include "db/sql_values.hpp"
 #include "db/store.hpp"
 #include "db/transaction.hpp"
@@ -82,14 +86,38 @@ void validate_point(const PointRecord& p) {
                            std::to_string(n) + ")");
 }
 
+// Runs left open by a recorder of this machine that has ended (kill -9, a lost terminal) are
+// closed as aborted by the next run, saying so; their points stay as they are.
+void close_runs_of_gone_recorders(SQLite::Database& sql) {
+  Statement open(sql, "SELECT id, recorder FROM runs WHERE status = 'open' AND recorder != ''");
+  std::vector<std::pair<Id, std::string>> gone;
+  while (open.executeStep())
+    if (recorder_state(open.getColumn(1).getString()) == RecorderState::Gone)
+      gone.emplace_back(open.getColumn(0).getInt64(), open.getColumn(1).getString());
+  for (const auto& [id, recorder] : gone) {
+    Statement close(sql,
+                    "UPDATE runs SET status = 'aborted', finished_utc = ?, "
+                    "notes = CASE WHEN notes = '' THEN ? ELSE notes || char(10) || ? END "
+                    "WHERE id = ?");
+    const std::string why = "stopped: its recorder (" + recorder +
+                            ") ended without closing the run; closed by the next run";
+    close.bind(1, utc_now_iso8601());
+    close.bind(2, why);
+    close.bind(3, why);
+    close.bind(4, i64(id));
+    close.exec();
+  }
+}
+
 }  // namespace
 
 Id Store::begin_run(RunRecord r) {
   return in_write(db_, "starting a run", [&](SQLite::Database& sql) -> Id {
+    close_runs_of_gone_recorders(sql);
     Statement s(sql,
                 "INSERT INTO runs (vehicle_id, calibration_id, operator_name, notes, started_utc, "
-                "finished_utc, configuration_json, device, program_version, status) "
-                "VALUES (?, ?, ?, ?, ?, '', ?, ?, ?, 'open')");
+                "finished_utc, configuration_json, device, program_version, status, recorder) "
+                "VALUES (?, ?, ?, ?, ?, '', ?, ?, ?, 'open', ?)");
     s.bind(1, i64(r.vehicle_id));
     bind_optional_id(s, 2, r.calibration_id);
     s.bind(3, r.operator_name);
@@ -98,6 +126,7 @@ Id Store::begin_run(RunRecord r) {
     s.bind(6, r.configuration_json.empty() ? "{}" : r.configuration_json);
     s.bind(7, r.device);
     s.bind(8, or_version(r.program_version));
+    s.bind(9, r.recorder.empty() ? this_recorder() : r.recorder);
     s.exec();
     const Id id = sql.getLastInsertRowid();
     insert_fit_links(sql, "INSERT INTO run_fits (run_id, fit_id) VALUES (?, ?)", id, r.fit_ids);

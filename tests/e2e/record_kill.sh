@@ -40,6 +40,13 @@ for kill_after in 1 4 9 15; do
   [ "$reported" -lt 20 ] || fail "kill after $kill_after: the run had ended; the kill proved nothing"
   echo "kill after $kill_after reported points: $reported reported, $stored stored, check ok"
 done
+# The last killed run is shown as stopped, not as a live recording; the earlier ones were closed
+# as aborted by the run that followed each, saying why.
+"$TL" db runs --db t.db > runs.txt
+last=$(sqlite3 t.db "SELECT max(id) FROM runs")
+grep -E "^ +$last .*stopped \(recorder gone\)" runs.txt > /dev/null || fail "db runs: the killed run $last is not shown as stopped: $(cat runs.txt)"
+closed=$(sqlite3 t.db "SELECT count(*) FROM runs WHERE status = 'aborted' AND notes LIKE '%ended without closing the run%'")
+[ "$closed" -eq 3 ] || fail "$closed of the 3 earlier killed runs were closed by the next run"
 # The notebook is still good for work: export reads every stored point.
 "$TL" export --db t.db --csv all.csv
 head -1 all.csv | grep -q '^run,point,pitch_deg,gap_over_d,speed_ft_s,Cs,u_Cs,Cm,u_Cm,Cx,Cz,Cs_pred,Cs_pred_error,Cm_pred,Cm_pred_error,calibration,run_status$' \
