@@ -138,21 +138,25 @@ TEST(ConvergenceHeavy, SphereSuctionNearTheWallIsSecondOrderAndApproachesTheImag
   }
 }
 
-TEST(ConvergenceHeavy, CsdlNumericalDragVanishesWithRingsAlong) {
-  // d'Alembert: the unbounded CSDL vehicle has no drag; the 900-panel mesh shows 2.4e-3 from
-  // its blunt bow, which must fall at least 4x when the rings along are doubled.
+TEST(ConvergenceHeavy, CsdlNumericalDragVanishesWithPanelsAroundAndAlong) {
+  // d'Alembert: the unbounded CSDL vehicle has no drag. With the index-difference gradient
+  // (issue 10, second round) the 900-panel mesh shows −4.8e-3 (it was 2.4e-3 with the 3 x 3
+  // least-squares gradient), now set by the 15 around: doubling along alone gives −3.4e-3,
+  // doubling around too −0.80e-3. So both are doubled here, and second order must divide it
+  // by at least 4 (measured 6).
   double cx[2];
-  const int nx[2] = {60, 120};
+  const int nt[2] = {15, 30}, nx[2] = {60, 120};
   for (int i = 0; i < 2; ++i) {
     Vehicle v = load_vehicle(TL_SOURCE_DIR "/examples/csdl666.inp");
     v.placement.wall_height.reset();
     v.placement.gap_over_d.reset();
+    v.nt = nt[i];
     v.nx = nx[i];
     const Profile profile(v);
     PredictOptions o = reference(profile.frontal_area(), profile.length());
     o.added_mass = false;
     cx[i] = predict(panelize(v, profile), flow_for(v), o).coefficients.cx;
-    std::printf("CSDL unbounded, 15 x %d: Cx %.3e\n", nx[i], cx[i]);
+    std::printf("CSDL unbounded, %d x %d: Cx %.3e\n", nt[i], nx[i], cx[i]);
   }
   EXPECT_LT(std::abs(cx[0]), 5e-3);
   EXPECT_LT(std::abs(cx[1]), 0.25 * std::abs(cx[0]));
@@ -178,11 +182,13 @@ Prediction csdl(int nt, int nx, std::optional<double> gap_over_d, double pitch_d
   return predict(panelize(v, profile), flow_for(v), o);
 }
 
-TEST(ConvergenceHeavy, CsdlSuctionIsSecondOrderInPanelsAroundAndLowAtTheThesisCount) {
-  // docs/biem.md: at gap/D 0.2, NX 60, Cs = 0.12375, 0.14172, 0.14519 for 15, 30, 45 around,
-  // order 1.9-2.0, extrapolated 0.148: the thesis's 15 around is 16 % low. A first-order or
-  // stalled convergence would put the order below 1.5; the 13-19 % band holds the 16 %
-  // whichever pair of levels sets the extrapolation.
+TEST(ConvergenceHeavy, CsdlSuctionConvergesInPanelsAroundAndIsWithinHalfAPercentAtTheThesisCount) {
+  // At gap/D 0.2, NX 60: Cs = 0.14875, 0.14917, 0.14922 for 15, 30, 45 around (measured),
+  // extrapolated 0.14925: the thesis's 15 around is now 0.33 % low (16 % with the inscribed
+  // mesh and the 3 x 3 least-squares gradient: 0.12375, 0.14172, 0.14519). The NT error is so
+  // small that the observed order (2.7) is pre-asymptotic; at least second order is asked (a
+  // first-order or stalled convergence gives below 1.5), the limit within 0.2 % of 0.14925
+  // (docs/biem.md's 36/48 extrapolation gives 0.149257), and 15 around within the issue's 0.5 %.
   const double n[3] = {15, 30, 45};
   double cs[3];
   for (int i = 0; i < 3; ++i) cs[i] = csdl(static_cast<int>(n[i]), 60, 0.2, 0.0).coefficients.cs;
@@ -191,9 +197,9 @@ TEST(ConvergenceHeavy, CsdlSuctionIsSecondOrderInPanelsAroundAndLowAtTheThesisCo
   const double extrapolated = cs[2] + (cs[2] - cs[1]) / (r - 1.0);
   std::printf("CSDL gap/D 0.2, NX 60: Cs %.5f %.5f %.5f, order %.2f, extrapolated %.5f\n", cs[0],
               cs[1], cs[2], order, extrapolated);
-  EXPECT_NEAR(order, 2.0, 0.3);
-  EXPECT_NEAR(extrapolated, 0.148, 0.002);
-  EXPECT_NEAR(1.0 - cs[0] / extrapolated, 0.16, 0.03);
+  EXPECT_GT(order, 1.5);
+  EXPECT_NEAR(extrapolated / 0.14925, 1.0, 0.002);
+  EXPECT_LT(std::abs(1.0 - cs[0] / extrapolated), 0.005);
 }
 
 TEST(ConvergenceHeavy, CsdlPitchedUnboundedNormalForceIsNumericalAndShrinks) {
