@@ -74,11 +74,12 @@ TEST(Recorder, TheNextRunClosesARunWhoseRecorderIsGoneAndLeavesLiveOnesOpen) {
   killed.recorder = recorder_of_an_ended_process();
   const Id dead = store.begin_run(killed);
   store.add_point(testing::make_point(dead, 1));
+  ASSERT_EQ(store.run(dead)->status, RunStatus::Open);
+
+  // The next run (another machine's, here) closes it as it begins.
   RunRecord elsewhere = killed;
   elsewhere.recorder = "host=another-machine pid=1 start=1";
   const Id remote = store.begin_run(elsewhere);
-  ASSERT_EQ(store.run(dead)->status, RunStatus::Open);
-
   RunRecord next;
   next.vehicle_id = ids.vehicle;
   store.begin_run(next);
