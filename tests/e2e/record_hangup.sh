@@ -6,12 +6,7 @@ TL=$1
 SRC=$2
 source "$SRC/tests/support/lib.sh"
 
-write_sessions 'deflection_fit = "none"' 'speed = 20' \
-  'gap_over_d = [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0]' 'pitch_deg = [0, 5]'
-"$TL" record calibration.toml --db t.db --quiet > /dev/null
-# Paced like a real run (50 ms a point), so the signal lands in the middle of it.
-sed '/^\[rig.mock\]/a realtime = true' "$SRC/examples/rig.toml" > rig.toml
-sed -i -e 's|^rig = .*|rig = "rig.toml"|' -e '/^\[session\]/a samples = 20\nrate_hz = 400' run.toml
+write_paced_run  # 20 points, 50 ms each, calibrated in t.db
 
 last_run_says() {  # status and measurement points of the newest run
   sqlite3 t.db "SELECT status, (SELECT count(*) FROM points p WHERE p.run_id = r.id AND

@@ -6,14 +6,7 @@ TL=$1
 SRC=$2
 source "$SRC/tests/support/lib.sh"
 
-# A small vehicle and a run of 20 points, so the test takes seconds.
-write_sessions 'deflection_fit = "none"' 'speed = 20' \
-  'gap_over_d = [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0]' 'pitch_deg = [0, 5]'
-"$TL" record calibration.toml --db t.db --quiet > /dev/null
-# The run is paced like a real one (the mock in real time, 20 scans at 400 Hz: 50 ms a point),
-# so that each kill lands in the middle of the run, not after its last point.
-sed '/^\[rig.mock\]/a realtime = true' "$SRC/examples/rig.toml" > rig.toml
-sed -i -e 's|^rig = .*|rig = "rig.toml"|' -e '/^\[session\]/a samples = 20\nrate_hz = 400' run.toml
+write_paced_run  # 20 points, 50 ms each, calibrated in t.db
 
 for kill_after in 1 4 9 15; do
   : > out.txt

@@ -28,3 +28,14 @@ TOML
   printf '%s\nkind = "tare"\n[tare]\nspeeds = [4, 8, 12, 16, 20, 24]\n' "$header" > tare.toml
   { printf '%s\nkind = "run"\n[run]\nvehicle = "vehicle.toml"\n' "$header"; printf '%s\n' "$@"; } > run.toml
 }
+
+# t.db with a calibration, and run.toml a run of 20 points paced like a real one (the mock in
+# real time, 20 scans at 400 Hz: 50 ms a point), so that a kill or a signal lands in the middle
+# of the run, not after its last point. Needs TL (the tunnellab executable).
+write_paced_run() {
+  write_sessions 'deflection_fit = "none"' 'speed = 20' \
+    'gap_over_d = [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0]' 'pitch_deg = [0, 5]'
+  "$TL" record calibration.toml --db t.db --quiet > /dev/null
+  sed '/^\[rig.mock\]/a realtime = true' "$SRC/examples/rig.toml" > rig.toml
+  sed -i -e 's|^rig = .*|rig = "rig.toml"|' -e '/^\[session\]/a samples = 20\nrate_hz = 400' run.toml
+}
