@@ -3,7 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "calibration/matrix_fit.hpp"
 #include "calibration/schedule.hpp"
+#include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "session/records.hpp"
 #include "session/session_context.hpp"
@@ -32,6 +34,10 @@ Outcome run_calibration(SessionContext& ctx, const CalibrationScript& script,
                         calibration::CalibrationFile* result) {
   const calibration::Schedule schedule = calibration::load_schedule(script.schedule);
   const calibration::LoadCases planned = calibration::planned_cases(schedule);
+  // A schedule no calibration can come from (a component never loaded, a weight beyond any
+  // balance) is refused before the first weight is hung, not after the last.
+  if (auto why = calibration::applied_loads_refusal(planned))
+    throw InputError(script.schedule.string(), 0, "calibration refused", *why);
   const Load6 to_si = schedule.units.load_to_si();
   if (ctx.bench.mock) ctx.bench.mock->set_load_function({});
 

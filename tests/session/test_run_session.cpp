@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iterator>
 
 #include "common/error.hpp"
 #include "session/run_session.hpp"
@@ -40,6 +41,33 @@ TEST_F(RunSession, ARefusedSessionLeavesNoNewDatabase) {
   EXPECT_THROW(run_session(request, {}, {}), InputError);
   EXPECT_FALSE(std::filesystem::exists(request.database));
   EXPECT_FALSE(std::filesystem::exists(dir / "new.db-wal"));
+}
+
+// A weight no balance carries was refused only after all 27 weights had been hung by hand.
+TEST_F(RunSession, AnAbsurdScheduleIsRefusedBeforeAnyWeightIsHung) {
+  std::ifstream in(std::string(TL_SOURCE_DIR) + "/examples/calibration/table-5.2.toml");
+  std::string schedule((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  schedule.replace(schedule.find("weights = [5, 10, 20]"), 21, "weights = [5, 10, 2e10]");
+  std::ofstream(dir / "absurd.toml") << schedule;
+  std::ofstream(dir / "cal.toml") << "[session]\nkind = \"calibration\"\n" + testing::rig_toml() +
+                                         "[calibration]\nschedule = \"" +
+                                         (dir / "absurd.toml").string() + "\"\n";
+  SessionRequest request;
+  request.script = dir / "cal.toml";
+  request.database = dir / "new.db";
+  int points = 0;
+  Observer obs;
+  obs.point_done = [&](const PointReport&) { ++points; };
+  try {
+    run_session(request, obs, {});
+    FAIL() << "calibrated from a 2e10 lb weight";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("absurd.toml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("beyond any tunnel balance's load"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(points, 0);  // not even the zero reading was taken
+  EXPECT_FALSE(std::filesystem::exists(request.database));
 }
 
 TEST_F(RunSession, AnExistingDatabaseIsNeverRemoved) {
