@@ -38,10 +38,14 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 "$TUNNELLAB" plot --db "$DB" --run "$run" --out "$OUT/plots"
 
 say "summary: run $run (simulated), measured ± standard uncertainty beside the BIEM prediction"
-awk -F, 'NR == 1 { next }
-  { printf "%+6.1f  %6.3f  %8.4f ± %6.4f  %8.4f   %9.5f ± %7.5f  %9.5f\n", $3, $4, $6, $7, $12, $8, $9, $13 }' \
+# Columns by their header names, so a column added to the export never shifts this table.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+  function pm(v, e) { return e == "" ? sprintf("%8.4f          ", v) : sprintf("%8.4f ± %6.4f", v, e) }
+  { printf "%+6.1f  %6.3f  %8.4f ± %6.4f  %s   %9.5f ± %7.5f  %9.5f\n", $col["pitch_deg"],
+      $col["gap_over_d"], $col["Cs"], $col["u_Cs"], pm($col["Cs_pred"], $col["Cs_pred_error"]),
+      $col["Cm"], $col["u_Cm"], $col["Cm_pred"] }' \
   "$OUT/coefficients.csv" |
-  (printf "%6s  %6s  %19s  %8s   %21s  %9s\n" "pitch" "gap/D" "Cs measured" "Cs pred" "Cm measured" "Cm pred"; cat)
+  (printf "%6s  %6s  %19s  %17s   %21s  %9s\n" "pitch" "gap/D" "Cs measured" "Cs pred ± e(BIEM)" "Cm measured" "Cm pred"; cat)
 
 say "done in $(( $(date +%s) - start )) s: $DB, $OUT/coefficients.csv, $OUT/plots/"
 echo "Inspect the notebook with: sqlite3 $DB '.tables'   or   $TUNNELLAB db runs --db $DB"
