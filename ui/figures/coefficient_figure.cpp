@@ -159,8 +159,9 @@ std::string predicted_legend(const PredictedSeries& series) {
   const std::size_t with = prediction_band(series).size();
   if (with == 0) return series.label;
   std::string s = series.label;
-  s.append(with == series.points.size() ? ", band: \u00b1 discretization error"
-                                        : ", band: \u00b1 discretization error where estimated");
+  // Short: the legend sits inside the plot, and a longer line was cut off at its left edge.
+  s.append(with == series.points.size() ? ", band \u00b1 its error"
+                                        : ", band \u00b1 its error where estimated");
   return s;
 }
 
