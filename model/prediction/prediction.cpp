@@ -12,6 +12,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "model/geometry/vehicle.hpp"
 #include "model/biem/added_mass.hpp"
 #include "model/biem/mirror_symmetry.hpp"
 #include "model/biem/pressure_forces.hpp"
@@ -27,6 +28,40 @@ double seconds_since(Clock::time_point t0) {
 }
 
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+
+// The flow in the gap changes over the gap's own width; panels ten times wider than it cannot
+// follow it, and what they give is not a prediction (gap/D 1e-9 gave Cs 0.166 at 8x20 panels and
+// 0.342 at 16x40, with no word said). A gap below a tenth of the size of the panel nearest the
+// wall is refused; every case the accuracy tests resolve is far above it (the 16x16 sphere at
+// gap/D 0.05 has a gap of 0.36 of that panel's radius, the 48x48 one 1.1).
+void check_gap_is_resolved(const Mesh& mesh, double gap) {
+  constexpr double kMinGapOverPanelRadius = 0.1;
+  int nearest = 0;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < mesh.size(); ++i)
+    for (const auto& c : mesh.panel(i).corners)
+      if (c.z() < lowest) {
+        lowest = c.z();
+        nearest = i;
+      }
+  const double radius = mesh.flat_panels()[static_cast<std::size_t>(nearest)].radius;
+  if (gap >= kMinGapOverPanelRadius * radius) return;
+  // Panel sizes scale as 1/count both ways: the counts that bring the nearest panel down.
+  const double refine = kMinGapOverPanelRadius * radius / gap;
+  const double around = std::ceil(mesh.nt() * refine), along = std::ceil(mesh.nx() * refine);
+  std::string what = "the smallest gap to the wall, " + format_significant(gap, 3) +
+                     " m, is less than a tenth of the panel next to it (" +
+                     format_significant(radius, 3) +
+                     " m from its centre to its corners): the panels cannot resolve the flow in "
+                     "the gap, and the answer would not be a prediction; ";
+  if (around * along <= static_cast<double>(kMaxPanels))
+    what += "use about " + format_significant(around, 6) + "x" + format_significant(along, 6) +
+            " panels or a larger gap";
+  else
+    what += "no mesh TunnelLab makes resolves it (it would need about " +
+            format_significant(around * along, 2) + " panels): use a larger gap";
+  throw InputError("", 0, "height", what);
+}
 
 void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {
   if (!flow.velocity.allFinite() || !(flow.velocity.norm() > 0.0) ||
@@ -63,10 +98,15 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
     const double gap = *mesh_wall_gap(mesh);
     if (!(gap > 0.0)) {
       std::ostringstream s;
-      s << "the body reaches or crosses the wall z = -" << *mesh.wall_height()
-        << " m (smallest gap " << gap << " m); move the wall further away";
+      // The panels' corners stand a little outside the true surface (they straddle it), so a
+      // gap smaller than that lands here too, not only a wall inside the body.
+      s << "the panelled body reaches or crosses the wall z = -" << *mesh.wall_height()
+        << " m (smallest gap " << format_significant(gap, 3)
+        << " m, measured on the panels' corners, which stand slightly outside the true "
+           "surface): use a larger gap, or a wall further away";
       throw InputError("", 0, "height", s.str());
     }
+    check_gap_is_resolved(mesh, gap);
   }
 }
 

@@ -104,6 +104,30 @@ TEST(Predict, RejectsAWallThatTouchesOrCutsTheBodyNamingTheGap) {
   EXPECT_THROW(predict(sphere_mesh(0.5, 8, 8, 0.5), Flow{}, options()), InputError);  // touching
 }
 
+// gap/D 1e-9 used to give Cs 0.166 at 8x20 and 0.342 at 16x40 as a normal prediction (issue 18).
+TEST(Predict, RefusesAGapTheNearestPanelsCannotResolveSayingWhatWould) {
+  for (const auto& [nt, nx] : {std::pair{8, 20}, std::pair{16, 40}}) {
+    try {
+      predict(sphere_mesh(0.5, nt, nx, 0.5 + 1e-9), Flow{}, options());
+      FAIL() << "a gap of 1e-9 D was predicted at " << nt << "x" << nx;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "height");
+      EXPECT_NE(std::string(e.what()).find("cannot resolve the flow in the gap"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("use a larger gap"), std::string::npos) << e.what();
+    }
+  }
+  // A gap of a few hundredths of the sphere's panel size names the mesh that would resolve it.
+  try {
+    predict(sphere_mesh(0.5, 8, 20, 0.5 + 2e-3), Flow{}, options());
+    FAIL() << "a gap of 2e-3 D was predicted at 8x20";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("use about "), std::string::npos) << e.what();
+  }
+  // gap/D 0.05, the smallest the accuracy goals ask for, is predicted even on this coarse mesh.
+  EXPECT_NO_THROW(predict(sphere_mesh(0.5, 8, 20, 0.55), Flow{}, options()));
+}
+
 TEST(Predict, RejectsEmptyOrNonFiniteMeshes) {
   EXPECT_THROW(predict(Mesh{}, Flow{}, options()), InputError);
   const Mesh sphere = sphere_mesh(0.5, 8, 8);
