@@ -370,6 +370,16 @@ Outcome run_measurement(SessionContext& ctx, const RunScript& planned) {
   const RunScript script = with_gaps(planned, as_planned, ctx.header.file);
   const Predictor predictor = run_predictor(ctx, vehicle, script, as_planned);
   RunReferences refs = resolve_references(ctx, script);
+  // Every configuration the panel code would refuse is named before the first point is taken.
+  for (const auto& p : script.points) {
+    try {
+      predictor.check(p.gap_over_d, p.pitch_deg * units::kRadiansPerDegree);
+    } catch (const InputError& e) {
+      throw InputError(ctx.header.file, p.line, "run.point",
+                       "gap/D " + short_number(p.gap_over_d) + " at pitch " +
+                           format_fixed(p.pitch_deg, 1) + " deg: " + e.what());
+    }
+  }
 
   // Stored only now: a script refused for its calibration or fit leaves the database unchanged.
   db::Store& store = ctx.bench.store;

@@ -83,6 +83,13 @@ model::AccuracyChoice Predictor::mesh_for_accuracy(double accuracy, double gap_o
                                     accuracy, session_flow(vehicle_), options, where);
 }
 
+void Predictor::check(double gap_over_d, double pitch) const {
+  model::PredictOptions options;
+  options.reference = reference();
+  model::check_input(meshes_at(gap_over_d, pitch)({vehicle_.nt, vehicle_.nx}),
+                     session_flow(vehicle_), options);
+}
+
 PredictedLoads Predictor::predict(double gap_over_d, double pitch) const {
   const model::Flow flow = session_flow(vehicle_);
   const double U = flow.velocity.norm();

@@ -66,6 +66,9 @@ class Predictor {
   // bodies TunnelLab panels are symmetric about y = 0, so Mx = Mz = 0 there.
   Load6 per_q_from(const model::Coefficients& c) const;
 
+  // Throws what predict(gap_over_d, pitch) would refuse in its input, without solving.
+  void check(double gap_over_d, double pitch) const;
+
  private:
   // The placed meshes of one configuration at any panel count (the nested meshes' maker).
   model::MeshForCount meshes_at(double gap_over_d, double pitch) const;

@@ -214,6 +214,10 @@ std::optional<double> mesh_wall_gap(const Mesh& mesh) {
   return low + *mesh.wall_height();
 }
 
+void check_input(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {
+  validate(mesh, flow, options);
+}
+
 Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {
   validate(mesh, flow, options);
   const int n = mesh.size();

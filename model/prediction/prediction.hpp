@@ -83,6 +83,11 @@ MemoryLimit available_memory();
 // tl::NumericalError when the system cannot be solved reliably or any result is not finite.
 Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& options);
 
+// What predict() refuses in its input (flow, reference, mesh, wall, a gap the panels cannot
+// resolve) without solving anything, so that a session can check every configuration before
+// its first point. The memory is not checked here: it depends on the path the solve takes.
+void check_input(const Mesh& mesh, const Flow& flow, const PredictOptions& options);
+
 // The smallest distance from the mesh (its panel corners) to the wall; none without a wall.
 std::optional<double> mesh_wall_gap(const Mesh& mesh);
 

@@ -70,6 +70,24 @@ TEST_F(RunSession, AnAbsurdScheduleIsRefusedBeforeAnyWeightIsHung) {
   EXPECT_FALSE(std::filesystem::exists(request.database));
 }
 
+// A configuration the panel code would refuse, anywhere in the run, is named before the first
+// point; it used to end the run there, its earlier points stored (issue 18).
+TEST_F(RunSession, AConfigurationThePanelsCannotResolveIsRefusedBeforeTheFirstPoint) {
+  db::Store store = open_store();
+  const SessionScript run = run_script(
+      "deflection_fit = \"none\"\n[[run.point]]\ngap_over_d = 0.3\nspeed = 10\n"
+      "[[run.point]]\ngap_over_d = 1e-9\nspeed = 10\n");
+  try {
+    calibrate_and_measure(store, run);
+    FAIL() << "a run with a gap of 1e-9 D began";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("s.toml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("run.point: gap/D 1e-09 at pitch 0.0 deg"), std::string::npos) << what;
+  }
+  EXPECT_TRUE(store.runs().empty());  // no run begun, not even the first point taken
+}
+
 TEST_F(RunSession, AnExistingDatabaseIsNeverRemoved) {
   write_refused_run();
   { open_store(); }  // an empty notebook made by `db init`, say
