@@ -33,7 +33,8 @@ bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 // follow it, and what they give is not a prediction (gap/D 1e-9 gave Cs 0.166 at 8x20 panels and
 // 0.342 at 16x40, with no word said). A gap below a tenth of the size of the panel nearest the
 // wall is refused; every case the accuracy tests resolve is far above it (the 16x16 sphere at
-// gap/D 0.05 has a gap of 0.36 of that panel's radius, the 48x48 one 1.1).
+// gap/D 0.05: its bottom panel is about 0.1 x 0.2 D, radius 0.11 D, so the gap is about half its
+// radius).
 void check_gap_is_resolved(const Mesh& mesh, double gap) {
   constexpr double kMinGapOverPanelRadius = 0.1;
   int nearest = 0;
