@@ -213,20 +213,18 @@ void add_leave_one_out(const Eigen::MatrixXd& Lt, const Eigen::MatrixXd& Ft, Cal
   r.loo_rms_percent = percent_of(r.loo_rms, r.max_applied);
 }
 
-bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
-
 }  // namespace
 
 std::optional<std::string> report_refusal(const CalibrationReport& r) {
   const std::pair<const char*, bool> parts[] = {
-      {"the matrix C", all_finite(r.C)},
-      {"the residuals", all_finite(r.residuals)},
-      {"the residual covariance", all_finite(r.residual_covariance)},
-      {"the standard errors", all_finite(r.std_error) && all_finite(r.gram_inverse)},
+      {"the matrix C", r.C.allFinite()},
+      {"the residuals", r.residuals.allFinite()},
+      {"the residual covariance", r.residual_covariance.allFinite()},
+      {"the standard errors", r.std_error.allFinite() && r.gram_inverse.allFinite()},
       {"the condition number", std::isfinite(r.condition)},
-      {"the sensitivity C⁻¹", all_finite(r.sensitivity) && all_finite(r.cell_share)},
-      {"the cross-talk", all_finite(r.cross_talk)},
-      {"the leave-one-out residuals", !r.has_leave_one_out || all_finite(r.loo_residuals)},
+      {"the sensitivity C⁻¹", r.sensitivity.allFinite() && r.cell_share.allFinite()},
+      {"the cross-talk", r.cross_talk.allFinite()},
+      {"the leave-one-out residuals", !r.has_leave_one_out || r.loo_residuals.allFinite()},
   };
   for (const auto& [what, finite] : parts)
     if (!finite)

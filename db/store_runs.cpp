@@ -94,11 +94,13 @@ void close_runs_of_gone_recorders(SQLite::Database& sql) {
   while (open.executeStep())
     if (recorder_state(open.getColumn(1).getString()) == RecorderState::Gone)
       gone.emplace_back(open.getColumn(0).getInt64(), open.getColumn(1).getString());
+  if (gone.empty()) return;
+  Statement close(sql,
+                  "UPDATE runs SET status = 'aborted', finished_utc = ?, "
+                  "notes = CASE WHEN notes = '' THEN ? ELSE notes || char(10) || ? END "
+                  "WHERE id = ?");
   for (const auto& [id, recorder] : gone) {
-    Statement close(sql,
-                    "UPDATE runs SET status = 'aborted', finished_utc = ?, "
-                    "notes = CASE WHEN notes = '' THEN ? ELSE notes || char(10) || ? END "
-                    "WHERE id = ?");
+    close.reset();
     const std::string why = "stopped: its recorder (" + recorder +
                             ") ended without closing the run; closed by the next run";
     close.bind(1, utc_now_iso8601());

@@ -29,23 +29,31 @@ double seconds_since(Clock::time_point t0) {
 
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
+// The lowest panel corner (the one nearest the wall) and the panel it belongs to: one pass
+// serves both the gap and the size of the panel that must resolve it.
+struct LowestCorner {
+  double z = std::numeric_limits<double>::infinity();
+  int panel = 0;
+};
+
+LowestCorner lowest_corner(const Mesh& mesh) {
+  LowestCorner out;
+  for (int i = 0; i < mesh.size(); ++i)
+    for (const auto& c : mesh.panel(i).corners)
+      if (c.z() < out.z) out = {c.z(), i};
+  return out;
+}
+
 // The flow in the gap changes over the gap's own width; panels ten times wider than it cannot
 // follow it, and what they give is not a prediction (gap/D 1e-9 gave Cs 0.166 at 8x20 panels and
 // 0.342 at 16x40, with no word said). A gap below a tenth of the size of the panel nearest the
 // wall is refused; every case the accuracy tests resolve is far above it (the 16x16 sphere at
 // gap/D 0.05: its bottom panel is about 0.1 x 0.2 D, radius 0.11 D, so the gap is about half its
 // radius).
-void check_gap_is_resolved(const Mesh& mesh, double gap) {
+void check_gap_is_resolved(const Mesh& mesh, const LowestCorner& lowest) {
   constexpr double kMinGapOverPanelRadius = 0.1;
-  int nearest = 0;
-  double lowest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < mesh.size(); ++i)
-    for (const auto& c : mesh.panel(i).corners)
-      if (c.z() < lowest) {
-        lowest = c.z();
-        nearest = i;
-      }
-  const double radius = mesh.flat_panels()[static_cast<std::size_t>(nearest)].radius;
+  const double gap = lowest.z + *mesh.wall_height();
+  const double radius = mesh.flat_panels()[static_cast<std::size_t>(lowest.panel)].radius;
   if (gap >= kMinGapOverPanelRadius * radius) return;
   // Panel sizes scale as 1/count both ways: the counts that bring the nearest panel down.
   const double refine = kMinGapOverPanelRadius * radius / gap;
@@ -96,7 +104,8 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
   if (mesh.wall_height()) {
     if (!std::isfinite(*mesh.wall_height()))
       throw InputError("", 0, "height", "the wall height is not finite");
-    const double gap = *mesh_wall_gap(mesh);
+    const LowestCorner lowest = lowest_corner(mesh);
+    const double gap = lowest.z + *mesh.wall_height();
     if (!(gap > 0.0)) {
       std::ostringstream s;
       // The panels' corners stand a little outside the true surface (they straddle it), so a
@@ -107,7 +116,7 @@ void validate(const Mesh& mesh, const Flow& flow, const PredictOptions& options)
            "surface): use a larger gap, or a wall further away";
       throw InputError("", 0, "height", s.str());
     }
-    check_gap_is_resolved(mesh, gap);
+    check_gap_is_resolved(mesh, lowest);
   }
 }
 
@@ -209,10 +218,7 @@ MemoryLimit available_memory() {
 
 std::optional<double> mesh_wall_gap(const Mesh& mesh) {
   if (!mesh.wall_height()) return std::nullopt;
-  double low = std::numeric_limits<double>::infinity();
-  for (const Panel& p : mesh.panels())
-    for (const auto& c : p.corners) low = std::min(low, c.z());
-  return low + *mesh.wall_height();
+  return lowest_corner(mesh).z + *mesh.wall_height();
 }
 
 void check_input(const Mesh& mesh, const Flow& flow, const PredictOptions& options) {
