@@ -13,8 +13,9 @@
 #include <thread>
 #include <vector>
 
-#include "model/biem/far_field.hpp"
 #include "model/biem/bie_system.hpp"
+#include "model/biem/far_field.hpp"
+#include "model/biem/huge_pages.hpp"
 #include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
 #include "model/biem/mirror_symmetry.hpp"
@@ -217,6 +218,32 @@ void run_solvers(int n_side) {
   }
 }
 
+// The first touch of a 4900-panel sphere's two (N/2)² half matrices, row by row on every
+// thread as the assembly writes them, in 4 KB pages and in huge pages, alternating.
+void run_first_touch() {
+  const Eigen::Index n = 2450;
+  std::printf("first touch of two %ldx%ld matrices (%.0f MB), row by row on %d threads:", static_cast<long>(n),
+              static_cast<long>(n), 2.0 * 8.0 * n * n / 1e6, omp_get_max_threads());
+  for (int round = 0; round < 4; ++round) {
+    const bool huge = round % 2 == 1;
+    const auto t0 = Clock::now();
+    SystemMatrix a, b;
+    if (huge) {
+      resize_in_huge_pages(a, n, n);
+      resize_in_huge_pages(b, n, n);
+    } else {
+      a.resize(n, n);
+      b.resize(n, n);
+    }
+#pragma omp parallel for schedule(dynamic, 8)
+    for (Eigen::Index r = 0; r < n; ++r) {
+      a.row(r).setConstant(1.0);
+      b.row(r).setConstant(1.0);
+    }
+    std::printf(" %s %.3f s%s", huge ? "huge" : "4 KB", seconds_since(t0), round == 3 ? "\n" : ",");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -238,6 +265,7 @@ int main(int argc, char** argv) {
                 std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(unset)");
     run_kernels();
     run_far_rows();
+    run_first_touch();
     std::printf("%-22s %6s %7s %8s %8s %7s %8s %7s %8s %9s %8s %8s %8s %8s\n", "case", "panels",
                 "mesh s", "assem s", "solve s", "post s", "total s", "peak GB", "residual", "Cs",
                 "exact s", "speed-up", "dCs", "dm/m");

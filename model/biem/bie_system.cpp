@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/biem/far_field.hpp"
+#include "model/biem/huge_pages.hpp"
 #include "model/biem/openmp_policy.hpp"
 
 namespace tl::model {
@@ -87,7 +88,7 @@ BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::Matr
   const int n = mesh.size();
   const Kernels kernels(mesh, images, options.far_field_ratio);
   BieSystem system;
-  system.matrix.resize(n, n);
+  resize_in_huge_pages(system.matrix, n, n);
   system.rhs.setZero(n, sigma.cols());
   // Rows are independent: each thread owns whole rows (field points).
   const double pairs = static_cast<double>(n) * n * (images.empty() ? 1.0 : 2.0);
@@ -104,20 +105,20 @@ BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::Matr
   return system;
 }
 
-MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const MirrorMap& map,
-                               BlockPart part, const AssemblyOptions& options) {
+namespace {
+
+// The representatives' rows of the full equations, each folded onto the even and the odd
+// unknowns (the mirrored rows are the same numbers permuted, so only these are computed), and
+// handed to `use(r, even matrix row, even source row, o, odd matrix row, odd source row)`: o is
+// the row's odd unknown, −1 for a panel that is its own mirror (no odd row). The rows are this
+// thread's own contiguous buffers; `use` runs on the assembling threads, once per r.
+template <typename Use>
+void fold_rows(const Mesh& mesh, const WallImages& images, const MirrorMap& map, BlockPart part,
+               const AssemblyOptions& options, Use&& use) {
   const int n = mesh.size();
   const auto ne = static_cast<int>(map.even_panels.size());
   const auto no = static_cast<int>(map.odd_panels.size());
   const Kernels kernels(mesh, images, options.far_field_ratio);
-  MirroredBlocks b;
-  b.even_matrix.setZero(ne, ne);  // zero: the rows of self-mirrored panels have no odd row
-  b.even_source.setZero(ne, ne);
-  b.odd_matrix.setZero(no, no);
-  b.odd_source.setZero(no, no);
-  if (part == BlockPart::images && images.empty()) return b;
-  // Only the representatives' rows are computed: the mirrored rows are the same numbers
-  // permuted. Each full row is folded onto the even and the odd unknowns.
   const double sets = part == BlockPart::all && !images.empty() ? 2.0 : 1.0;
 #pragma omp parallel num_threads(threads_for(sets * ne * n))
   {
@@ -129,47 +130,87 @@ MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const
     for (int r = 0; r < ne; ++r) {
       const int i = map.even_panels[static_cast<std::size_t>(r)];
       full_row(mesh, kernels, i, part, row);
-      // Folded in a contiguous row of this thread's, then written once.
       even_matrix.setZero();
       even_source.setZero();
       for (int j = 0; j < n; ++j) {
         even_matrix(map.even_of[j]) += matrix_row(j);
         even_source(map.even_of[j]) += source_row(j);
       }
-      b.even_matrix.row(r) = even_matrix;
-      b.even_source.row(r) = even_source;
       const int o = map.odd_of[i];
-      if (o < 0) continue;  // a panel that is its own mirror carries no odd unknown
-      odd_matrix.setZero();
-      odd_source.setZero();
-      for (int j = 0; j < n; ++j) {
-        if (map.odd_of[j] < 0) continue;
-        odd_matrix(map.odd_of[j]) += map.odd_sign[j] * matrix_row(j);
-        odd_source(map.odd_of[j]) += map.odd_sign[j] * source_row(j);
+      if (o >= 0) {
+        odd_matrix.setZero();
+        odd_source.setZero();
+        for (int j = 0; j < n; ++j) {
+          if (map.odd_of[j] < 0) continue;
+          odd_matrix(map.odd_of[j]) += map.odd_sign[j] * matrix_row(j);
+          odd_source(map.odd_of[j]) += map.odd_sign[j] * source_row(j);
+        }
       }
-      b.odd_matrix.row(o) = odd_matrix;
-      b.odd_source.row(o) = odd_source;
+      use(r, even_matrix, even_source, o, odd_matrix, odd_source);
     }
   }
-  return b;
 }
 
-MirroredBieSystem mirrored_system(MirroredBlocks blocks, const MirrorSplit& sigma) {
-  MirroredBieSystem s;
-  s.even.rhs = -(blocks.even_source * sigma.even);
-  s.odd.rhs = -(blocks.odd_source * sigma.odd);
-  blocks.even_source.resize(0, 0);
-  blocks.odd_source.resize(0, 0);
-  s.even.matrix = blocks.even_matrix;  // to the column-major layout LAPACK takes
-  blocks.even_matrix.resize(0, 0);
-  s.odd.matrix = blocks.odd_matrix;
-  return s;
+}  // namespace
+
+// Every even row is some r's and every odd row some representative's (odd_panels ⊂
+// even_panels), so the blocks are written whole and need no zeroing: each page is first touched
+// by the thread that fills it, not by one thread before the others start, and in huge pages.
+MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const MirrorMap& map,
+                               BlockPart part, const AssemblyOptions& options) {
+  const auto ne = static_cast<Eigen::Index>(map.even_panels.size());
+  const auto no = static_cast<Eigen::Index>(map.odd_panels.size());
+  MirroredBlocks b;
+  if (part == BlockPart::images && images.empty()) {
+    b.even_matrix.setZero(ne, ne);
+    b.even_source.setZero(ne, ne);
+    b.odd_matrix.setZero(no, no);
+    b.odd_source.setZero(no, no);
+    return b;
+  }
+  resize_in_huge_pages(b.even_matrix, ne, ne);
+  resize_in_huge_pages(b.even_source, ne, ne);
+  resize_in_huge_pages(b.odd_matrix, no, no);
+  resize_in_huge_pages(b.odd_source, no, no);
+  fold_rows(mesh, images, map, part, options,
+            [&](int r, const Eigen::RowVectorXd& em, const Eigen::RowVectorXd& es, int o,
+                const Eigen::RowVectorXd& om, const Eigen::RowVectorXd& os) {
+              b.even_matrix.row(r) = em;
+              b.even_source.row(r) = es;
+              if (o < 0) return;
+              b.odd_matrix.row(o) = om;
+              b.odd_source.row(o) = os;
+            });
+  return b;
 }
 
 MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
                                     const MirrorMap& map, const MirrorSplit& sigma,
-                                    const AssemblyOptions& options) {
-  return mirrored_system(mirrored_blocks(mesh, images, map, BlockPart::all, options), sigma);
+                                    BlockPart part, const AssemblyOptions& options) {
+  const auto ne = static_cast<Eigen::Index>(map.even_panels.size());
+  const auto no = static_cast<Eigen::Index>(map.odd_panels.size());
+  MirroredBieSystem s;
+  if (part == BlockPart::images && images.empty()) {
+    s.even.matrix.setZero(ne, ne);
+    s.odd.matrix.setZero(no, no);
+    s.even.rhs.setZero(ne, sigma.even.cols());
+    s.odd.rhs.setZero(no, sigma.odd.cols());
+    return s;
+  }
+  resize_in_huge_pages(s.even.matrix, ne, ne);
+  resize_in_huge_pages(s.odd.matrix, no, no);
+  s.even.rhs.resize(ne, sigma.even.cols());
+  s.odd.rhs.resize(no, sigma.odd.cols());
+  fold_rows(mesh, images, map, part, options,
+            [&](int r, const Eigen::RowVectorXd& em, const Eigen::RowVectorXd& es, int o,
+                const Eigen::RowVectorXd& om, const Eigen::RowVectorXd& os) {
+              s.even.matrix.row(r) = em;
+              s.even.rhs.row(r).noalias() = -(es * sigma.even);
+              if (o < 0) return;
+              s.odd.matrix.row(o) = om;
+              s.odd.rhs.row(o).noalias() = -(os * sigma.odd);
+            });
+  return s;
 }
 
 double field_potential(const Mesh& mesh, const WallImages& images, const Eigen::VectorXd& phi,

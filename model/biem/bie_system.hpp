@@ -6,6 +6,7 @@
 #include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
 #include "model/biem/mirror_symmetry.hpp"
+#include "model/biem/solver.hpp"
 #include "model/geometry/mesh.hpp"
 
 namespace tl::model {
@@ -15,7 +16,7 @@ namespace tl::model {
 // D_ij and S_ij the dipole and source potentials of panel j (plus its wall image) at centroid i.
 // The right-hand sides are formed during assembly, so the source matrix is never stored.
 struct BieSystem {
-  Eigen::MatrixXd matrix;  // N x N: 2π I − D
+  SystemMatrix matrix;     // N x N: 2π I − D
   Eigen::MatrixXd rhs;     // N x m: − S σ for each column of the given σ
 };
 
@@ -31,35 +32,35 @@ struct AssemblyOptions {
 BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::MatrixXd& sigma,
                    const AssemblyOptions& options = {});
 
+// Which panels' influence a block holds: the body's own (with the 2π of the diagonal), their
+// wall images', or both.
+enum class BlockPart { all, body, images };
+
 // The same equations split by the mesh's mirror symmetry (y = 0): the even part of φ solves
 // even.matrix x = even.rhs on map.even_panels, the odd part odd.matrix x = odd.rhs on
 // map.odd_panels (A_e = A_rr + A_rr', A_o = A_rr − A_rr' for the representatives r and their
 // mirrors r'). `sigma` is split by split_even_odd(map, ·): each column gives one even and one
-// odd right-hand side. Half the kernel evaluations of assemble(), two systems of half the size.
+// odd right-hand side. Half the kernel evaluations of assemble(), two systems of half the size;
+// the source matrices are multiplied into the right-hand sides row by row, never stored.
 struct MirroredBieSystem {
   BieSystem even;
   BieSystem odd;
 };
 MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
                                     const MirrorMap& map, const MirrorSplit& sigma,
+                                    BlockPart part = BlockPart::all,
                                     const AssemblyOptions& options = {});
 
-// The folded blocks behind a MirroredBieSystem before any σ: the matrices 2πI − D and the source
-// matrices S, even and odd, of the body's own panels, of their wall images, or of both. A rigid
-// body's own block does not change when it is placed (docs/architecture.md, model/ item 3), so
-// a sweep keeps it (BodyBlockCache) and adds the images' block of each case.
-// Row-major: each assembling thread writes whole rows of its own (column-major rows written by
-// two threads share cache lines, which cost more than the far-field kernels themselves).
+// The folded blocks before any σ: the matrices 2πI − D and the source matrices S, even and odd.
+// A rigid body's own block does not change when it is placed (docs/architecture.md, model/
+// item 3), so a sweep keeps it (BodyBlockCache) and adds to it each case's images'
+// (assemble_mirrored with BlockPart::images) and its S σ.
 struct MirroredBlocks {
-  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Rows even_matrix, odd_matrix;
-  Rows even_source, odd_source;
+  SystemMatrix even_matrix, odd_matrix;
+  SystemMatrix even_source, odd_source;
 };
-enum class BlockPart { all, body, images };
 MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const MirrorMap& map,
                                BlockPart part, const AssemblyOptions& options = {});
-// The systems for these σ; takes the blocks (pass a copy to keep them), freeing the sources.
-MirroredBieSystem mirrored_system(MirroredBlocks blocks, const MirrorSplit& sigma);
 
 // The perturbation potential at a field point p in the fluid (4π φ(p) = Σ φ_j D_j(p) − Σ σ_j
 // S_j(p), images included), and its gradient: the perturbation velocity there.

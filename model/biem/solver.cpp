@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "model/biem/huge_pages.hpp"
 #include "model/biem/openmp_policy.hpp"
 
 #ifdef _OPENMP
@@ -55,28 +56,33 @@ class LuThreads {
   int saved_ = 1;
 };
 
-void check_finite(const Eigen::MatrixXd& m, const char* what) {
-  if (!m.allFinite())
+// 0 · x is 0 for every finite x and NaN for an infinity or a NaN, so the sum is 0 exactly when
+// all are finite: one vectorized pass (Eigen's allFinite() took 5 % of a 4900-panel solve).
+template <typename Matrix>
+void check_finite(const Matrix& m, const char* what) {
+  if ((m.array() * 0.0).sum() != 0.0)
     throw NumericalError(std::string("BIEM: the ") + what +
                          " contains NaN or infinity (a degenerate panel or a bad input)");
 }
 
 // w = a v through OpenBLAS's dgemm (threaded, the CPU's kernels): 2-3x Eigen's own product for
-// the tall, narrow v of GMRES.
-void product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w) {
+// the tall, narrow v of GMRES. The row-major a is the column-major aᵀ, hence "T".
+void product(const SystemMatrix& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w) {
   const int m = static_cast<int>(a.rows()), n = static_cast<int>(v.cols()),
             k = static_cast<int>(a.cols());
   const double one = 1.0, zero = 0.0;
   w.resize(m, n);
-  dgemm_("N", "N", &m, &n, &k, &one, a.data(), &m, v.data(), &k, &zero, w.data(), &m, 1, 1);
+  dgemm_("T", "N", &m, &n, &k, &one, a.data(), &k, v.data(), &k, &zero, w.data(), &m, 1, 1);
 }
 
 }  // namespace
 
-double relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x,
+double relative_residual(const SystemMatrix& a, const Eigen::MatrixXd& x,
                          const Eigen::MatrixXd& b) {
   double worst = 0.0;
-  const Eigen::MatrixXd r = a * x - b;
+  Eigen::MatrixXd r;
+  product(a, x, r);
+  r -= b;
   for (int c = 0; c < b.cols(); ++c) {
     const double nb = b.col(c).norm();
     const double nr = r.col(c).norm();
@@ -85,7 +91,9 @@ double relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x,
   return worst;
 }
 
-SolveResult DenseLuSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
+// The row-major A is handed to LAPACK as the column-major Aᵀ: dgetrf factorizes Aᵀ, dgetrs solves
+// with its transpose ("T"), which is A x = b, and dgecon's 1-norm of Aᵀ is A's ∞-norm.
+SolveResult DenseLuSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const {
   check_finite(a, "influence matrix");
   check_finite(b, "right-hand side");
   const int n = static_cast<int>(a.rows()), nrhs = static_cast<int>(b.cols());
@@ -96,12 +104,14 @@ SolveResult DenseLuSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd
     return out;
   }
   const LuThreads threads(n);
-  Eigen::MatrixXd lu = a;
+  SystemMatrix lu;
+  resize_in_huge_pages(lu, n, n);
+  lu = a;
   std::vector<int> pivots(static_cast<std::size_t>(n));
   int info = 0;
   dgetrf_(&n, &n, lu.data(), &n, pivots.data(), &info);
   if (info == 0) {
-    const double anorm = a.cwiseAbs().colwise().sum().maxCoeff();
+    const double anorm = a.cwiseAbs().rowwise().sum().maxCoeff();
     std::vector<double> work(4 * static_cast<std::size_t>(n));
     std::vector<int> iwork(static_cast<std::size_t>(n));
     dgecon_("1", &n, lu.data(), &n, &anorm, &out.rcond, work.data(), iwork.data(), &info, 1);
@@ -115,7 +125,7 @@ SolveResult DenseLuSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd
     throw NumericalError(s.str());
   }
   out.x = b;
-  dgetrs_("N", &n, &nrhs, lu.data(), &n, pivots.data(), out.x.data(), &n, &info, 1);
+  dgetrs_("T", &n, &nrhs, lu.data(), &n, pivots.data(), out.x.data(), &n, &info, 1);
   check_finite(out.x, "solution");
   out.residual = relative_residual(a, out.x, b);
   return out;
@@ -125,7 +135,7 @@ SolveResult DenseLuSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd
 // each column has its own Krylov basis, but the product with A of all their newest vectors is
 // one matrix–matrix product, which reads A once per iteration instead of once per column.
 // Right-preconditioned by the diagonal (x = diag(A)⁻¹ y), so the residual it measures is A's.
-SolveResult GmresSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
+SolveResult GmresSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const {
   check_finite(a, "influence matrix");
   check_finite(b, "right-hand side");
   const Eigen::Index n = a.rows(), m = b.cols();
@@ -237,7 +247,7 @@ std::string SizedSolver::name() const {
   return s.str();
 }
 
-SolveResult SizedSolver::solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const {
+SolveResult SizedSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const {
   return a.rows() >= gmres_from_ ? gmres_.solve(a, b) : lu_.solve(a, b);
 }
 

@@ -7,10 +7,16 @@
 
 namespace tl::model {
 
+// The BIE matrix as it is assembled: row by row, each thread writing whole rows of its own (rows
+// of a column-major matrix written by two threads share cache lines, and a transposing copy of
+// an (N/2)² block cost more than the far-field kernels that fill it). LAPACK and BLAS read it
+// as the column-major Aᵀ and are asked for the transposed operation, so it is never copied.
+using SystemMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 struct SolveResult {
   Eigen::MatrixXd x;      // one column per right-hand side
   double residual = 0.0;  // max over columns of ||A x − b|| / ||b||
-  double rcond = 0.0;     // reciprocal condition estimate (1-norm), when the strategy has one
+  double rcond = 0.0;     // reciprocal condition estimate (∞-norm), when the strategy has one
   int iterations = 0;     // for iterative strategies
 };
 
@@ -20,7 +26,7 @@ class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   virtual std::string name() const = 0;
-  virtual SolveResult solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const = 0;
+  virtual SolveResult solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const = 0;
 };
 
 // LAPACK's dgetrf/dgetrs (OpenBLAS, blocked and threaded), rcond from dgecon: O(N³), robust;
@@ -29,7 +35,7 @@ class DenseLuSolver : public LinearSolver {
  public:
   explicit DenseLuSolver(double min_rcond = 1e-12) : min_rcond_(min_rcond) {}
   std::string name() const override { return "dense LU (partial pivoting)"; }
-  SolveResult solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const override;
+  SolveResult solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const override;
 
  private:
   double min_rcond_;
@@ -45,7 +51,7 @@ class GmresSolver : public LinearSolver {
   explicit GmresSolver(double tolerance = 1e-10, int max_iterations = 500)
       : tolerance_(tolerance), max_iterations_(max_iterations) {}
   std::string name() const override { return "GMRES (diagonal preconditioner, blocked over the right-hand sides)"; }
-  SolveResult solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const override;
+  SolveResult solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const override;
 
  private:
   double tolerance_;
@@ -62,7 +68,7 @@ class SizedSolver : public LinearSolver {
  public:
   explicit SizedSolver(long gmres_from = 1500) : gmres_from_(gmres_from) {}
   std::string name() const override;
-  SolveResult solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) const override;
+  SolveResult solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const override;
 
  private:
   long gmres_from_;
@@ -74,7 +80,7 @@ class SizedSolver : public LinearSolver {
 std::shared_ptr<const LinearSolver> default_solver();
 
 // Relative residual ||A x − b|| / ||b||, the largest over the columns.
-double relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x,
+double relative_residual(const SystemMatrix& a, const Eigen::MatrixXd& x,
                          const Eigen::MatrixXd& b);
 
 }  // namespace tl::model

@@ -154,20 +154,19 @@ SolveResult solve_potentials(const Mesh& mesh, const WallImages& images,
     return solved;
   }
   const MirrorSplit split = split_even_odd(*map, sigma);
-  MirroredBlocks blocks;
+  MirroredBieSystem system;
   if (options.body_block) {
     const int reused = options.body_block->reuses();
-    blocks = mirrored_blocks(mesh, images, *map, BlockPart::images, options.assembly);
+    system = assemble_mirrored(mesh, images, *map, split, BlockPart::images, options.assembly);
     const MirroredBlocks& body = options.body_block->blocks(mesh, *map, options.assembly);
     out.body_block_reused = options.body_block->reuses() > reused;
-    blocks.even_matrix += body.even_matrix;
-    blocks.odd_matrix += body.odd_matrix;
-    blocks.even_source += body.even_source;
-    blocks.odd_source += body.odd_source;
+    system.even.matrix += body.even_matrix;
+    system.odd.matrix += body.odd_matrix;
+    system.even.rhs.noalias() -= body.even_source * split.even;
+    system.odd.rhs.noalias() -= body.odd_source * split.odd;
   } else {
-    blocks = mirrored_blocks(mesh, images, *map, BlockPart::all, options.assembly);
+    system = assemble_mirrored(mesh, images, *map, split, BlockPart::all, options.assembly);
   }
-  const MirroredBieSystem system = mirrored_system(std::move(blocks), split);
   timing.assemble = seconds_since(t0);
   t0 = Clock::now();
   const SolveResult even = solver->solve(system.even.matrix, system.even.rhs);
@@ -193,8 +192,11 @@ double dense_solve_bytes(long panels, int right_hand_sides, bool mirrored) {
   const double n = static_cast<double>(panels);
   // Per panel: the mesh and flat panels (~600 B), the source row of each assembling thread, and
   // σ, the right-hand sides, the solution and the residual (4 × 8 B per right-hand side; the
-  // mirrored halves hold an even and an odd copy of each, on half the panels).
-  const double matrices = mirrored ? 2.0 * 2.0 * 8.0 * (n / 2.0) * (n / 2.0) : 2.0 * 8.0 * n * n;
+  // mirrored halves hold an even and an odd copy of each, on half the panels). The matrices:
+  // the system (full, or its two halves) and LU's working copy of one of them; the source
+  // matrices are multiplied into the right-hand sides as they are made, never stored.
+  const double half = n / 2.0;
+  const double matrices = mirrored ? 3.0 * 8.0 * half * half : 2.0 * 8.0 * n * n;
   return matrices + n * (600.0 + 32.0 * right_hand_sides);
 }
 

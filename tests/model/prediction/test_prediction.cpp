@@ -72,9 +72,10 @@ TEST(Predict, RejectsAStreamTowardsTheWallButTakesOneAcrossTheBody) {
 TEST(Predict, RefusesAMeshTooLargeForMemoryBeforeAssembling) {
   // The dense matrix and its LU copy: 16 N^2 bytes, 130 GB for 90000 panels.
   EXPECT_NEAR(dense_solve_bytes(90000, 7) / 1.296e11, 1.0, 1e-3);
-  // The two mirror halves, each (N/2)² with its LU copy: half of it; 10000 panels 0.8 GB.
-  EXPECT_NEAR(dense_solve_bytes(90000, 7, true) / 0.648e11, 1.0, 2e-3);  // + O(N) per panel
-  EXPECT_LT(dense_solve_bytes(10000, 7, true), 0.81e9);
+  // The two mirror halves, (N/2)² each, and LU's copy of one of them (no source matrices):
+  // 24 (N/2)² bytes, 3/8 of the full system's; 10000 panels 0.6 GB.
+  EXPECT_NEAR(dense_solve_bytes(90000, 7, true) / 0.486e11, 1.0, 2e-3);  // + O(N) per panel
+  EXPECT_LT(dense_solve_bytes(10000, 7, true), 0.61e9);
   EXPECT_GT(available_memory().bytes, 0.0);    // sysconf knows this machine's memory
   const Mesh mesh = sphere_mesh(0.5, 20, 20);  // 400 panels: 2.6 MB dense, 0.3 MB the rest
   PredictOptions o = options();
