@@ -19,6 +19,7 @@
 #include "model/prediction/accuracy.hpp"
 #include "model/prediction/discretization_error.hpp"
 #include "model/prediction/prediction.hpp"
+#include "model/prediction/vehicle_prediction.hpp"
 #include "model/io/vehicle_file.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
 
@@ -55,12 +56,8 @@ struct Solved {
 Solved solve(const PredictCli& o, const tl::model::Vehicle& v, const tl::model::Profile& profile,
              const tl::model::Flow& flow, const tl::model::PredictOptions& options) {
   using namespace tl::model;
-  const MeshForCount mesh_for = [&](PanelCount c) {
-    Vehicle w = v;
-    w.nt = c.around;
-    w.nx = c.along;
-    return panelize(w, profile);
-  };
+  const MeshForCount mesh_for = [meshes = VehicleMeshes(v, profile), at = v.placement](
+                                    PanelCount c) { return meshes(c, at); };
   Solved out;
   if (!o.accuracy.empty()) {
     const double accuracy = parse_accuracy(o.accuracy);

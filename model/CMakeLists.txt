@@ -23,7 +23,7 @@ add_library(tl_model STATIC
   biem/body_block.cpp
   biem/coefficients.cpp
   biem/far_field.cpp
-  biem/huge_pages.cpp
+  biem/matrix_memory.cpp
   biem/images.cpp
   biem/influence.cpp
   biem/mirror_symmetry.cpp

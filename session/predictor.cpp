@@ -18,7 +18,8 @@ Predictor::Predictor(model::Vehicle vehicle, int nt, int nx)
         model::validate(vehicle);
         return vehicle;
       }()),
-      profile_(vehicle_) {}
+      profile_(vehicle_),
+      meshes_(vehicle_, profile_) {}
 
 std::vector<double> prediction_curve_gaps(double lo, double hi, int n) {
   std::vector<double> gaps;
@@ -63,16 +64,10 @@ double error_or_nan(const model::ErrorEstimate& e) {
 }  // namespace
 
 model::MeshForCount Predictor::meshes_at(double gap_over_d, double pitch) const {
-  model::Vehicle placed = vehicle_;
-  placed.placement = {};
-  placed.placement.gap_over_d = gap_over_d;
-  placed.placement.pitch = pitch;
-  return [this, placed](model::PanelCount c) {
-    model::Vehicle v = placed;
-    v.nt = c.around;
-    v.nx = c.along;
-    return model::panelize(v, profile_);
-  };
+  model::Placement at;
+  at.gap_over_d = gap_over_d;
+  at.pitch = pitch;
+  return [meshes = meshes_, at](model::PanelCount c) { return meshes(c, at); };
 }
 
 model::AccuracyChoice Predictor::mesh_for_accuracy(double accuracy, double gap_over_d, double pitch,

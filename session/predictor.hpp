@@ -10,6 +10,7 @@
 
 #include "common/load.hpp"
 #include "model/biem/coefficients.hpp"
+#include "model/prediction/vehicle_prediction.hpp"
 #include "model/prediction/accuracy.hpp"
 #include "model/prediction/discretization_error.hpp"
 #include "model/geometry/profile.hpp"
@@ -79,6 +80,7 @@ class Predictor {
 
   model::Vehicle vehicle_;
   model::Profile profile_;
+  model::VehicleMeshes meshes_;  // every configuration's meshes, body frames made once per count
 };
 
 // The gap/D values of a prediction curve between two measured gaps lo < hi: n values strictly

@@ -15,7 +15,7 @@
 
 #include "model/biem/bie_system.hpp"
 #include "model/biem/far_field.hpp"
-#include "model/biem/huge_pages.hpp"
+#include "model/biem/matrix_memory.hpp"
 #include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
 #include "model/biem/mirror_symmetry.hpp"
@@ -249,10 +249,12 @@ void run_first_touch() {
 int main(int argc, char** argv) {
   // --quick: the sizes up to ~2000 panels; --exact-up-to N: compare with the exact dense path
   // up to N panels (default 2100: beyond it the exact path takes minutes).
-  bool quick = false;
+  // --sweep-only: only the 84-case sweep (for a profile of it).
+  bool quick = false, sweep_only = false;
   int exact_up_to = 2100;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--quick") == 0) quick = true;
+    else if (std::strcmp(argv[a], "--sweep-only") == 0) sweep_only = true;
     else if (std::strcmp(argv[a], "--exact-up-to") == 0 && a + 1 < argc)
       exact_up_to = std::atoi(argv[++a]);
   }
@@ -263,6 +265,10 @@ int main(int argc, char** argv) {
     std::printf("threads: %d OpenMP, %u hardware; OMP_WAIT_POLICY=%s\n", omp_get_max_threads(),
                 std::thread::hardware_concurrency(),
                 std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(unset)");
+    if (sweep_only) {
+      run_sweep();
+      return 0;
+    }
     run_kernels();
     run_far_rows();
     run_first_touch();

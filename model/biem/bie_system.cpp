@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "model/biem/far_field.hpp"
-#include "model/biem/huge_pages.hpp"
+#include "model/biem/matrix_memory.hpp"
 #include "model/biem/openmp_policy.hpp"
 
 namespace tl::model {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "common/error.hpp"
-#include "model/biem/huge_pages.hpp"
+#include "model/biem/matrix_memory.hpp"
 #include "model/biem/openmp_policy.hpp"
 
 #ifdef _OPENMP

@@ -155,14 +155,14 @@ std::vector<double> section_angles(double axis_ratio, int nt) {
 Mesh panelize(const Vehicle& vehicle) { return panelize(vehicle, Profile(vehicle)); }
 
 Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
+  return place_mesh(body_frame_mesh(vehicle, profile), vehicle, profile);
+}
+
+BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile) {
   validate(vehicle);
   const int nt = vehicle.nt, nx = vehicle.nx;
-  const std::optional<double> wall_height = resolve_wall_height(vehicle, profile);
-
   const std::vector<double> xs = cosine_stations(profile.x_begin(), profile.x_end(), nx);
   const std::vector<double> phi = section_angles(profile.axis_ratio(), nt);
-  const Eigen::Matrix3d rot = pitch_rotation(vehicle.placement.pitch);
-  const Eigen::Vector3d& pivot = vehicle.pivot;
 
   // Corner grid in the body frame: ring k (station xs[k]), angle l; the end stations are poles.
   // The corners start on the true surface and are then moved out so that the panels straddle
@@ -179,11 +179,30 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   const CornerGrid on_surface = body;
   offset_to_collocate_on_surface(profile, body);
   straddle_surface(on_surface, body);
+  BodyFrameMesh out;
+  out.nt = nt;
+  out.nx = nx;
+  out.surface_area.reserve(static_cast<std::size_t>(nt) * nx);
+  for (int k = 0; k < nx; ++k)
+    for (int l = 0; l < nt; ++l)
+      out.surface_area.push_back(surface_patch_area(
+          profile, {on_surface.at(k, l), on_surface.at(k + 1, l), on_surface.at(k + 1, l + 1),
+                    on_surface.at(k, l + 1)}));
+  out.corners = std::move(body.corner);
+  return out;
+}
+
+Mesh place_mesh(const BodyFrameMesh& body, const Vehicle& vehicle, const Profile& profile) {
+  if (body.nt != vehicle.nt || body.nx != vehicle.nx)
+    throw InputError("", 0, "panels", "the body-frame mesh was made for another panel count");
+  const int nt = body.nt, nx = body.nx;
+  const std::optional<double> wall_height = resolve_wall_height(vehicle, profile);
+  const Eigen::Matrix3d rot = pitch_rotation(vehicle.placement.pitch);
+  const Eigen::Vector3d& pivot = vehicle.pivot;
   // Pitched about the pivot: the same body-frame mesh at every gap and pitch.
   std::vector<Eigen::Vector3d> grid((nx + 1) * (nt + 1));
-  auto at = [&](int k, int l) -> Eigen::Vector3d& { return grid[k * (nt + 1) + l]; };
-  for (int k = 0; k <= nx; ++k)
-    for (int l = 0; l <= nt; ++l) at(k, l) = pivot + rot * (body.at(k, l) - pivot);
+  for (std::size_t c = 0; c < grid.size(); ++c) grid[c] = pivot + rot * (body.corners[c] - pivot);
+  auto at = [&](int k, int l) -> const Eigen::Vector3d& { return grid[k * (nt + 1) + l]; };
   // Corner order (k,l) (k+1,l) (k+1,l+1) (k,l+1): with phi growing from +z towards +y,
   // (c2 - c0) x (c3 - c1) ~ 2 dx dphi (e_x x e_phi) = outward. At the bow corners 0 and 3
   // coincide, at the stern corners 1 and 2: the pole panels are triangles.
@@ -192,9 +211,7 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   for (int k = 0; k < nx; ++k) {
     for (int l = 0; l < nt; ++l) {
       Panel p = make_panel({at(k, l), at(k + 1, l), at(k + 1, l + 1), at(k, l + 1)});
-      p.surface_area = surface_patch_area(profile, {on_surface.at(k, l), on_surface.at(k + 1, l),
-                                                    on_surface.at(k + 1, l + 1),
-                                                    on_surface.at(k, l + 1)});
+      p.surface_area = body.surface_area[static_cast<std::size_t>(k) * nt + l];
       panels.push_back(p);
     }
   }

@@ -32,6 +32,22 @@ std::vector<double> section_angles(double axis_ratio, int nt, std::string* why);
 Mesh panelize(const Vehicle& vehicle);
 
 // Same, with the outline already built (saves re-fitting the spline in sweeps).
+// panelize = place_mesh(body_frame_mesh(·), ·), to the last bit.
 Mesh panelize(const Vehicle& vehicle, const Profile& profile);
+
+// Everything about a vehicle's mesh that does not depend on where it is placed: the corners in
+// the body frame (ring by ring, (nx + 1) x (nt + 1), moved to straddle the true surface) and
+// each panel's true-surface area. Most of panelize()'s time (the straddling offsets and the
+// patch areas), so a sweep makes it once per panel count (sweep_meshes).
+struct BodyFrameMesh {
+  int nt = 0, nx = 0;
+  std::vector<Eigen::Vector3d> corners;
+  std::vector<double> surface_area;  // panel k * nt + l
+};
+BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile);
+
+// The body-frame mesh pitched about vehicle.pivot by vehicle.placement.pitch, with the wall
+// the placement gives (as panelize); vehicle.nt and nx must be the ones it was made for.
+Mesh place_mesh(const BodyFrameMesh& body, const Vehicle& vehicle, const Profile& profile);
 
 }  // namespace tl::model

@@ -24,16 +24,34 @@ MeshForCase sweep_meshes(const Vehicle& vehicle, const Profile& profile) {
   return [at, count](const SweepCase& c) { return at(c, count); };
 }
 
+VehicleMeshes::VehicleMeshes(const Vehicle& vehicle, const Profile& profile)
+    : vehicle_(vehicle), profile_(profile) {}
+
+Mesh VehicleMeshes::operator()(PanelCount count, const Placement& placement) const {
+  Vehicle placed = vehicle_;
+  placed.nt = count.around;
+  placed.nx = count.along;
+  placed.placement = placement;
+  const std::pair<int, int> key{count.around, count.along};
+  const BodyFrameMesh* body = nullptr;
+  {
+    const std::lock_guard<std::mutex> hold(kept_->lock);
+    auto found = kept_->body_frames.find(key);
+    if (found == kept_->body_frames.end())
+      found = kept_->body_frames.emplace(key, body_frame_mesh(placed, profile_)).first;
+    body = &found->second;  // std::map: stays where it is while others are added
+  }
+  return place_mesh(*body, placed, profile_);
+}
+
 MeshForCaseAndCount sweep_meshes_at_counts(const Vehicle& vehicle, const Profile& profile) {
-  // Copies: the callable may outlive the caller's references.
-  return [vehicle, profile](const SweepCase& c, PanelCount count) {
-    Vehicle placed = vehicle;
-    placed.nt = count.around;
-    placed.nx = count.along;
-    placed.placement.wall_height.reset();
-    placed.placement.gap_over_d = c.gap_over_d;
-    placed.placement.pitch = c.pitch_deg * std::numbers::pi / 180.0;
-    return panelize(placed, profile);
+  Placement base = vehicle.placement;
+  base.wall_height.reset();
+  return [meshes = VehicleMeshes(vehicle, profile), base](const SweepCase& c, PanelCount count) {
+    Placement at = base;
+    at.gap_over_d = c.gap_over_d;
+    at.pitch = c.pitch_deg * std::numbers::pi / 180.0;
+    return meshes(count, at);
   };
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <vector>
 
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/profile.hpp"
@@ -22,6 +23,43 @@ Vehicle spheroid() {
   v.nt = 12;
   v.nx = 20;
   return v;
+}
+
+TEST(SweepReuse, KeptBodyFramesArePlacedAsPanelizeWouldMakeThem) {
+  // Two panel counts in turn (so that the kept body frames are looked up, not just made), at a
+  // gap, a pitch, a wall height and unbounded: every corner, centroid, normal and area must be
+  // panelize()'s to the last bit, since the engine's own equality tests use these meshes.
+  const Vehicle v = spheroid();
+  const Profile profile(v);
+  const VehicleMeshes meshes(v, profile);
+  std::vector<Placement> placements(4);
+  placements[0].gap_over_d = 0.1;
+  placements[1].gap_over_d = 0.3;
+  placements[1].pitch = -6.0 * std::numbers::pi / 180.0;
+  placements[2].wall_height = 0.9;
+  placements[2].pitch = 4.0 * std::numbers::pi / 180.0;
+  for (int round = 0; round < 2; ++round) {
+    for (const PanelCount count : {PanelCount{12, 20}, PanelCount{16, 24}}) {
+      for (const Placement& at : placements) {
+        Vehicle placed = v;
+        placed.nt = count.around;
+        placed.nx = count.along;
+        placed.placement = at;
+        const Mesh want = panelize(placed, profile);
+        const Mesh got = meshes(count, at);
+        ASSERT_EQ(got.size(), want.size());
+        EXPECT_EQ(got.wall_height(), want.wall_height());
+        for (int i = 0; i < want.size(); ++i) {
+          const Panel &g = got.panel(i), &w = want.panel(i);
+          for (int c = 0; c < 4; ++c) EXPECT_EQ(g.corners[c], w.corners[c]) << i;
+          EXPECT_EQ(g.centroid, w.centroid) << i;
+          EXPECT_EQ(g.normal, w.normal) << i;
+          EXPECT_EQ(g.area, w.area) << i;
+          EXPECT_EQ(g.surface_area, w.surface_area) << i;
+        }
+      }
+    }
+  }
 }
 
 TEST(SweepReuse, EveryCaseEqualsTheFullDensePathFromScratch) {

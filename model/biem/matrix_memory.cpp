@@ -1,9 +1,11 @@
-// madvise(MADV_HUGEPAGE) on the whole pages of a large buffer.
-#include "model/biem/huge_pages.hpp"
+// madvise(MADV_HUGEPAGE) on the whole pages of a large buffer; glibc told to keep freed memory.
+#include "model/biem/matrix_memory.hpp"
 
 #include <cstdint>
+#include <mutex>
 
 #ifdef __linux__
+#include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
 #endif
@@ -12,6 +14,15 @@ namespace tl::model {
 
 void advise_huge_pages(const void* data, std::size_t bytes) {
 #ifdef __linux__
+  static std::once_flag keep_freed;
+  std::call_once(keep_freed, [] {
+#ifdef __GLIBC__
+    // 32 MB is glibc's largest mmap threshold on 64 bits; larger blocks are mapped (and then in
+    // huge pages, below) whatever is set here.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+  });
   // Below two huge pages nothing is gained and up to 2 MB per buffer could be wasted.
   if (data == nullptr || bytes < (std::size_t{4} << 20)) return;
   const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
