@@ -28,9 +28,13 @@ if(TARGET tl_study_mpi)
 endif()
 
 if(TL_BUILD_GUI)
-  # `tunnellab plot` draws with the same Qwt figures as the window.
-  target_sources(tunnellab PRIVATE cmd_plot.cpp)
-  target_link_libraries(tunnellab PRIVATE tl_ui)
+  # `tunnellab plot` draws with the same Qwt figures as the window, in tunnellab-plot: tunnellab
+  # parses the command and execs it (plot_exec.cpp), so that it never loads Qt itself.
+  target_sources(tunnellab PRIVATE cmd_plot.cpp plot_exec.cpp)
+  add_executable(tunnellab-plot plot_main.cpp command_line.cpp help_text.cpp cmd_plot.cpp
+    plot_draw.cpp)
+  target_link_libraries(tunnellab-plot PRIVATE tl_ui tl_db tl_study CLI11::CLI11)
+  add_dependencies(tunnellab tunnellab-plot)
   add_executable(tunnellab-gui gui_main.cpp)
   target_link_libraries(tunnellab-gui PRIVATE tl_ui)
 endif()

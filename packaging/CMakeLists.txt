@@ -15,7 +15,8 @@ endif()
 # --- the programs and the one shared library they load --------------------------------------
 set(TL_PROGRAMS tunnellab)
 if(TL_BUILD_GUI)
-  list(APPEND TL_PROGRAMS tunnellab-gui)
+  # tunnellab-plot: `tunnellab plot` execs it beside itself (app/plot_exec.cpp).
+  list(APPEND TL_PROGRAMS tunnellab-gui tunnellab-plot)
 endif()
 # `tunnellab study` and `sweep` exec it beside themselves under mpirun or srun (docs/studies.md).
 if(TARGET tunnellab-mpi)

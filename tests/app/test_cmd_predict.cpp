@@ -109,11 +109,11 @@ TEST(CmdPredict, BadInputExitsTwoWithTheFieldAndWritesNothing) {
     EXPECT_FALSE(fs::exists(vtk)) << c.args;
   }
   EXPECT_EQ(tunnellab("predict /nonexistent/vehicle.toml").status, 2);
-  // 250000 panels would need 0.5 TB (the two mirror halves, 16 N²/2 bytes): refused before any
-  // allocation, with the sizes named.
+  // 250000 panels would need 375 GB (the two mirror halves and LU's copy of one, 24 (N/2)²
+  // bytes): refused before any allocation, with the sizes named.
   const CliRun big = tunnellab("predict " TL_SOURCE_DIR "/examples/sphere.toml --panels 500x500");
   EXPECT_EQ(big.status, 2) << big.out;
-  EXPECT_NE(big.out.find("250000 panels need about 500 GB"), std::string::npos) << big.out;
+  EXPECT_NE(big.out.find("250000 panels need about 375 GB"), std::string::npos) << big.out;
   EXPECT_NE(big.out.find("use fewer panels"), std::string::npos) << big.out;
   fs::remove_all(vtk.parent_path());
 }

@@ -8,9 +8,10 @@ SRC=$2
 source "$SRC/tests/support/lib.sh"
 source "$SRC/tests/e2e/study_lib.sh"
 
-# 2 vehicles x 2 pitches x 12 gaps = 48 cases at 12x30 (with the error estimate's 8x20 and
-# 8x14, some 30 ms each at rest): long enough to kill a rank in the middle, a few seconds in all.
-write_small_study "0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0" '"12x30"'
+# 2 vehicles x 2 pitches x 12 gaps = 48 cases at 20x48 with the error estimate's coarser
+# meshes, some 50 ms each at rest: long enough to kill a rank in the middle, a few seconds in
+# all (at 12x30 the faster engine of issue 14 stored all 48 before the poll saw the first 6).
+write_small_study "0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0" '"20x48"'
 "${MPIRUN[@]}" -n 3 "$TL" study small.toml --db t.db > killed.txt 2>&1 &
 job=$!
 # Wait for some cases to be stored, then kill one rank other than 0 (its environment says which).

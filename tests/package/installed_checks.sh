@@ -13,7 +13,7 @@ source "$SRC/tests/support/lib.sh"
 # session scripts' relative paths to the rig and schedule hold where they are installed).
 check_runs() {
   local prefix=$1 program
-  for program in tunnellab tunnellab-gui; do
+  for program in tunnellab tunnellab-gui tunnellab-plot; do
     local bin="$prefix/bin/$program"
     [ -x "$bin" ] || fail "$bin is not installed"
     ldd "$bin" > ldd.txt
@@ -34,6 +34,12 @@ check_runs() {
   "$prefix/bin/tunnellab" record "$examples/sessions/calibration.toml" --db lab.db --quiet > cal.txt ||
     { cat cal.txt; fail "the installed calibration session did not run"; }
   grep -q "calibration 1 stored: 27 cases" cal.txt || { cat cal.txt; fail "calibration summary"; }
+  # tunnellab plot draws with the installed tunnellab-plot beside it (app/plot_exec.cpp): a
+  # calibration session has no coefficients, so the drawer itself must say so (exit 2).
+  local plot_status=0
+  "$prefix/bin/tunnellab" plot --db lab.db --run 1 --out plots > plot.txt 2>&1 || plot_status=$?
+  [ $plot_status -eq 2 ] && ! grep -q "could not be started" plot.txt ||
+    { cat plot.txt; fail "installed tunnellab plot (exit $plot_status)"; }
 }
 
 # check_installed PREFIX: check_runs, and the examples, the documentation, the desktop entry,
