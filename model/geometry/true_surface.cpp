@@ -71,11 +71,32 @@ double depth_below_surface(const Profile& profile, const Vector3d& p, const Vect
     if (!crossed) near = far;
   }
   if (!crossed) return 0.0;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (near + far);
-    ((outside(profile, p + mid * n) < 0.0) == inside ? near : far) = mid;
+  // The root of f(s) = outside(p + s n) in [near, far] by the Illinois variant of false
+  // position: it keeps the bracket, so it is as safe as bisection where f jumps (beyond the
+  // body's ends f is 1), and converges superlinearly where f is smooth: about 8 evaluations to
+  // 1e-15 of the reach, where 60 bisections made this the panelizer's (and a 900-panel
+  // prediction's) largest cost.
+  double lo = near, hi = far;
+  double f_lo = outside(profile, p + lo * n), f_hi = outside(profile, p + hi * n);
+  int kept = 0;  // +1: the last two steps moved lo, −1: hi (then the other end's f is halved)
+  for (int it = 0; it < 200 && std::abs(hi - lo) > 1e-15 * reach; ++it) {
+    double s = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(s > std::min(lo, hi) && s < std::max(lo, hi))) s = 0.5 * (lo + hi);
+    const double f_s = outside(profile, p + s * n);
+    if (f_s == 0.0) return s;
+    if ((f_s < 0.0) == (f_lo < 0.0)) {
+      lo = s;
+      f_lo = f_s;
+      if (kept == 1) f_hi *= 0.5;
+      kept = 1;
+    } else {
+      hi = s;
+      f_hi = f_s;
+      if (kept == -1) f_lo *= 0.5;
+      kept = -1;
+    }
   }
-  return 0.5 * (near + far);
+  return 0.5 * (lo + hi);
 }
 
 double offset_to_collocate_on_surface(const Profile& profile, CornerGrid& g) {
