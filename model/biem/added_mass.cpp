@@ -13,12 +13,20 @@ Eigen::MatrixXd generalized_normals(const Mesh& mesh) {
   return n;
 }
 
-Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& normals,
-                   const Eigen::MatrixXd& mode_potentials, double density) {
-  Eigen::VectorXd area(mesh.size());
-  for (int i = 0; i < mesh.size(); ++i) area(i) = mesh.panel(i).surface_area;
+Eigen::MatrixXd surface_weights(const Mesh& mesh) {
+  Eigen::MatrixXd w(mesh.size(), 6);
+  for (int i = 0; i < mesh.size(); ++i) {
+    const Panel& p = mesh.panel(i);
+    w.block<1, 3>(i, 0) = p.surface_vector.transpose();
+    w.block<1, 3>(i, 3) =
+        ((p.centroid - mesh.pivot()).cross(p.surface_vector) + p.surface_moment).transpose();
+  }
+  return w;
+}
+
+Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& mode_potentials, double density) {
   // −ρ ∬ φ_i n_j dS: the kinetic energy of the fluid, −½ρ ∬ φ ∂φ/∂n dS with n into the fluid.
-  const Matrix6 m = -density * mode_potentials.transpose() * area.asDiagonal() * normals;
+  const Matrix6 m = -density * mode_potentials.transpose() * surface_weights(mesh);
   return 0.5 * (m + m.transpose());
 }
 

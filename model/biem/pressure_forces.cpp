@@ -14,14 +14,12 @@ PressureLoads pressure_loads(const Mesh& mesh, const std::vector<Eigen::Vector3d
   const double q = dynamic_pressure(density, speed);
   for (int i = 0; i < n; ++i) {
     const Panel& p = mesh.panel(i);
-    const double v2 = velocity[i].squaredNorm() / (speed * speed);
-    out.cp(i) = 1.0 - v2;
-    // p − p∞ = ½ρU² Cp, and the constant part of Cp integrates to exactly zero over the true
-    // closed surface, so only −½ρ|V|² is summed: over the panels' surface areas the discrete
-    // Σ n A is zero only to discretization error, and would otherwise add a spurious force.
-    const Eigen::Vector3d df = q * v2 * p.surface_area * p.normal;
-    out.force += df;
-    out.moment += (p.centroid - mesh.pivot()).cross(df);
+    out.cp(i) = 1.0 - velocity[i].squaredNorm() / (speed * speed);
+    // −∬ p n dS with p − p∞ = ½ρU² Cp constant over the patch: the patch's vector area and
+    // moment close over the body (true_surface.hpp), so p∞, or any constant, adds nothing.
+    const double pressure = q * out.cp(i);
+    out.force -= pressure * p.surface_vector;
+    out.moment -= pressure * ((p.centroid - mesh.pivot()).cross(p.surface_vector) + p.surface_moment);
   }
   return out;
 }

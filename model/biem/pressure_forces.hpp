@@ -11,8 +11,10 @@ namespace tl::model {
 
 struct PressureLoads {
   Eigen::VectorXd cp;      // per panel, 1 − |V|²/U²
-  Eigen::Vector3d force;   // N: F = −Σ p n A, p = ½ ρ U² Cp
-  Eigen::Vector3d moment;  // N·m about mesh.pivot(): M = −Σ p (r × n) A
+  // p = ½ρU² Cp constant on each panel, integrated over the true patch it stands for
+  // (Panel::surface_vector a = ∬ n dS and surface_moment m = ∬ (r − c) × n dS):
+  Eigen::Vector3d force;   // N: F = −Σ p a
+  Eigen::Vector3d moment;  // N·m about mesh.pivot(): M = −Σ p ((c − pivot) × a + m)
 };
 
 PressureLoads pressure_loads(const Mesh& mesh, const std::vector<Eigen::Vector3d>& velocity,

@@ -13,6 +13,7 @@ Mesh::Mesh(int nt, int nx, std::vector<Panel> panels, const Eigen::Vector3d& piv
     // A panel built without a surface area (by hand, not by make_panel) stands for its own
     // flat area, rather than for nothing: the loads and the added mass integrate over it.
     if (!(p.surface_area > 0.0)) p.surface_area = p.area;
+    if (p.surface_vector.isZero(0.0)) p.surface_vector = p.surface_area * p.normal;
     flat_panels_.push_back(flat_panel(p));
   }
 }

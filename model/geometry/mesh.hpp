@@ -26,7 +26,8 @@ class Mesh {
 
   // The panels as given, ring by ring (nt around, nx along), not checked here: predict()
   // refuses a mesh whose layout or geometry is unusable, with a message for the user. A panel
-  // whose surface_area is not positive gets its flat area.
+  // whose surface_area is not positive gets its flat area, and one without a surface_vector
+  // gets surface_area × normal.
   Mesh(int nt, int nx, std::vector<Panel> panels, const Eigen::Vector3d& pivot,
        std::optional<double> wall_height);
 

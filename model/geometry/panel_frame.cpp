@@ -26,6 +26,10 @@ Panel make_panel(const std::array<Eigen::Vector3d, 4>& c) {
   // area is half their cross product.
   p.area = 0.5 * cross.norm();
   p.surface_area = p.area;
+  // A flat panel's vector area is that of its skew quadrilateral (½ d1 × d2 depends only on the
+  // corners), and its moment about its own centroid is zero.
+  p.surface_vector = 0.5 * cross;
+  p.surface_moment.setZero();
 
   const auto q = projected_corners(p);
   // Centroid of the flat polygon: area-weighted centroids of the triangles (q0 q1 q2), (q0 q2 q3),

@@ -17,9 +17,14 @@ struct Panel {
   Eigen::Vector3d t1;                      // unit, in the panel plane, along corner 0 -> 2
   Eigen::Vector3d t2;                      // normal x t1
   double area = 0.0;                       // of the projected (flat) panel
-  // The area of the true surface the panel stands for, which the loads and the added mass
-  // integrate over: the flat area unless the mesher knows better (panelizer.cpp).
-  double surface_area = 0.0;
+  // The true surface the panel stands for (the flat panel unless the mesher knows better,
+  // panelizer.cpp): its area, its vector area ∬ n dS (outward) and its moment about the
+  // centroid, ∬ (r − centroid) × n dS. The loads and the added mass integrate the pressure and
+  // the potential over the vector area and the moment, whose sums over a closed body are zero,
+  // so that a constant gives exactly no force and no moment (docs/biem.md).
+  double surface_area = 0.0;                                    // m²
+  Eigen::Vector3d surface_vector = Eigen::Vector3d::Zero();     // m²
+  Eigen::Vector3d surface_moment = Eigen::Vector3d::Zero();     // m³
   bool triangle = false;                   // two corners coincide
 };
 

@@ -192,9 +192,16 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   for (int k = 0; k < nx; ++k) {
     for (int l = 0; l < nt; ++l) {
       Panel p = make_panel({at(k, l), at(k + 1, l), at(k + 1, l + 1), at(k, l + 1)});
-      p.surface_area = surface_patch_area(profile, {on_surface.at(k, l), on_surface.at(k + 1, l),
-                                                    on_surface.at(k + 1, l + 1),
-                                                    on_surface.at(k, l + 1)});
+      // The true patch in the body frame about the pivot, turned with the body; its moment
+      // then taken about the panel's centroid.
+      const SurfacePatch patch =
+          surface_patch(profile,
+                        {on_surface.at(k, l), on_surface.at(k + 1, l),
+                         on_surface.at(k + 1, l + 1), on_surface.at(k, l + 1)},
+                        pivot);
+      p.surface_area = patch.area;
+      p.surface_vector = rot * patch.vector;
+      p.surface_moment = rot * patch.moment - (p.centroid - pivot).cross(p.surface_vector);
       panels.push_back(p);
     }
   }

@@ -34,28 +34,40 @@ Vector3d onto_section(const Profile& profile, const Vector3d& p) {
   return {p.x(), s * p.y(), s * p.z()};
 }
 
-double projected_area(const Profile& profile, const std::array<Vector3d, 4>& c, int m) {
+SurfacePatch projected_patch(const Profile& profile, const std::array<Vector3d, 4>& c,
+                             const Vector3d& about, int m) {
   auto point = [&](int i, int j) {
     const double u = static_cast<double>(i) / m, v = static_cast<double>(j) / m;
     const Vector3d bilinear =
         (1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] + (1 - u) * v * c[3];
     return onto_section(profile, bilinear);
   };
-  double area = 0.0;
+  SurfacePatch out;
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < m; ++j) {
       const Vector3d p00 = point(i, j), p10 = point(i + 1, j), p11 = point(i + 1, j + 1),
                      p01 = point(i, j + 1);
-      area += 0.5 * (p11 - p00).cross(p01 - p10).norm();
+      const Vector3d vector = 0.5 * (p11 - p00).cross(p01 - p10);
+      out.area += vector.norm();
+      out.vector += vector;
+      // The triangles (p00 p10 p11) and (p00 p11 p01), whose vector areas sum to the piece's.
+      const Vector3d v1 = 0.5 * (p10 - p00).cross(p11 - p00);
+      const Vector3d v2 = 0.5 * (p11 - p00).cross(p01 - p00);
+      out.moment += ((p00 + p10 + p11) / 3.0 - about).cross(v1) +
+                    ((p00 + p11 + p01) / 3.0 - about).cross(v2);
     }
   }
-  return area;
+  return out;
 }
 
 }  // namespace
 
-double surface_patch_area(const Profile& profile, const std::array<Vector3d, 4>& corners) {
-  return (16.0 * projected_area(profile, corners, 4) - projected_area(profile, corners, 2)) / 15.0;
+SurfacePatch surface_patch(const Profile& profile, const std::array<Vector3d, 4>& corners,
+                           const Vector3d& about) {
+  const SurfacePatch fine = projected_patch(profile, corners, about, 4);
+  const SurfacePatch coarse = projected_patch(profile, corners, about, 2);
+  return {(16.0 * fine.area - coarse.area) / 15.0, (16.0 * fine.vector - coarse.vector) / 15.0,
+          (16.0 * fine.moment - coarse.moment) / 15.0};
 }
 
 double depth_below_surface(const Profile& profile, const Vector3d& p, const Vector3d& n,

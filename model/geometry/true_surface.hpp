@@ -52,11 +52,23 @@ void straddle_surface(const CornerGrid& on_surface, CornerGrid& collocated);
 double depth_below_surface(const Profile& profile, const Eigen::Vector3d& p,
                            const Eigen::Vector3d& n, double reach);
 
-// The area of the true surface under the quadrilateral (or pole triangle) with these corners on
-// it: the bilinear patch through them is cut into m × m pieces whose corners are projected onto
-// the surface in their section plane (x kept, (y, z) scaled onto the section ellipse), and the
-// flat pieces' areas summed for m = 2 and 4 and Richardson-combined ((16 A₄ − A₂)/15), which
-// leaves O(h⁴): the loads and the added mass integrate over this area (Panel::surface_area).
-double surface_patch_area(const Profile& profile, const std::array<Eigen::Vector3d, 4>& corners);
+// The true surface under the quadrilateral (or pole triangle) with these corners on it: its
+// area, its vector area ∬ n dS and its moment ∬ (r − about) × n dS.
+struct SurfacePatch {
+  double area = 0.0;
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+};
+
+// The bilinear patch through the corners is cut into m × m pieces whose corners are projected
+// onto the surface in their section plane (x kept, (y, z) scaled onto the section ellipse); the
+// pieces' areas, vector areas and moments are summed for m = 2 and 4 and Richardson-combined
+// ((16 P₄ − P₂)/15), which leaves O(h⁴). A piece's vector area and moment are those of its two
+// flat triangles, which depend only on its corners; neighbouring patches cut their common edge
+// at the same points, so over a closed body the pieces close and the vector areas and the
+// moments sum to zero to round-off, at every m: the pressure integral of a constant is then
+// exactly zero (Panel::surface_vector, surface_moment).
+SurfacePatch surface_patch(const Profile& profile, const std::array<Eigen::Vector3d, 4>& corners,
+                           const Eigen::Vector3d& about);
 
 }  // namespace tl::model

@@ -277,9 +277,12 @@ PredictionWithError predict_with_error(const MeshForCount& mesh_for, PanelCount 
   }
   out.finest = solved.front();
   if (why_missing.empty()) why_missing = why_fewer;
-  std::vector<Coefficients> coefficients;
-  for (const Prediction& p : solved) coefficients.push_back(p.coefficients);
-  const CoefficientErrors errors = coefficient_errors(coefficients, out.meshes, estimate, why_missing);
+  for (const Prediction& p : solved) {
+    out.coefficients_on.push_back(p.coefficients);
+    out.added_mass_on.push_back(p.added_mass);
+  }
+  const CoefficientErrors errors =
+      coefficient_errors(out.coefficients_on, out.meshes, estimate, why_missing);
   out.cs = errors.cs;
   out.cm = errors.cm;
   out.cx = errors.cx;
@@ -292,7 +295,7 @@ PredictionWithError predict_with_error(const MeshForCount& mesh_for, PanelCount 
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) {
         std::vector<double> f;
-        for (const Prediction& p : solved) f.push_back(p.added_mass(r, c) / unit);
+        for (const Matrix6& m : out.added_mass_on) f.push_back(m(r, c) / unit);
         const ErrorEstimate e = combined_error(f, out.meshes, estimate, why_missing);
         if (e.error) out.added_mass_error(r, c) = *e.error * unit;
       }

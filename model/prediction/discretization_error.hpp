@@ -52,6 +52,9 @@ struct ErrorEstimateOptions {
 struct PredictionWithError {
   Prediction finest;
   std::vector<PanelCount> meshes;  // finest first, then the coarser around, then along
+  // What each of `meshes` gave (the values the estimate compared), in the same order.
+  std::vector<Coefficients> coefficients_on;
+  std::vector<Matrix6> added_mass_on;
   ErrorEstimate cs, cm, cx, cz;
   // Per entry, in the entry's units (kg, kg·m, kg·m²); NaN where missing (added mass not
   // computed, or an entry that could not be estimated).

@@ -259,7 +259,7 @@ Prediction predict(const Mesh& mesh, const Flow& flow, const PredictOptions& opt
   out.moment = loads.moment;
   out.coefficients = coefficients(out.force, out.moment, speed, flow.density, options.reference);
   if (options.added_mass)
-    out.added_mass = added_mass(mesh, modes, solved.x.rightCols(6), flow.density);
+    out.added_mass = added_mass(mesh, solved.x.rightCols(6), flow.density);
   require_finite(out.phi.allFinite() && out.speed.allFinite(), "surface solution");
   require_finite(out.force.allFinite() && out.moment.allFinite(), "force or moment");
   require_finite(out.added_mass.allFinite(), "added-mass matrix");

@@ -2,7 +2,9 @@
 // the section polygon's share held, the CSDL vehicle's 15-gon deficit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -168,4 +170,74 @@ TEST(Panelizer, EllipticSpheroidVolumeConvergesToFourThirdsPiABC) {
     ev.push_back(std::abs(s.volume - exact));
   }
   EXPECT_NEAR(loglog_slope(n, ev), -2.0, 0.2);
+}
+
+// The loads integrate the pressure over each true patch's vector area and moment
+// (Panel::surface_vector, surface_moment): over a closed body they must sum to zero, so that a
+// constant pressure (p∞, or the 1 of Cp = 1 − |V|²/U²) gives no force and no moment at all. The
+// flat-area weights they replaced, true-surface area times the flat panel's normal, left
+// |Σ n A| = 2.6e-4 of the CSDL's area at 15 x 60, which was 94 % of its numerical drag
+// (docs/biem.md). Checked on bodies with blunt ends, elliptic sections and pitch about a pivot
+// off the centre; what is left is rounding (1e-13 of the area, of the area times the reach from the pivot).
+TEST(Panelizer, TruePatchesCloseSoAConstantPressureGivesNoForceAndNoMoment) {
+  Vehicle csdl = read_inp(TL_SOURCE_DIR "/examples/csdl666.inp");
+  csdl.placement.pitch = 8 * kPi / 180;
+  Vehicle ell = spheroid(6, 1, 17, 40);
+  ell.section = Section::elliptic;
+  ell.axis_ratio = 0.5;
+  ell.pivot = Eigen::Vector3d(1.0, 0.0, 0.3);
+  ell.placement.pitch = -5 * kPi / 180;
+  const std::vector<Vehicle> bodies{csdl, ell, capped_cylinder(40, 1, 8, 80)};
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Vehicle& v = bodies[b];
+    const Mesh m = panelize(v);
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+    double area = 0.0, reach = 0.0, flat_mismatch = 0.0;
+    Eigen::Vector3d flat = Eigen::Vector3d::Zero();
+    for (const Panel& p : m.panels()) {
+      force += p.surface_vector;
+      moment += (p.centroid - m.pivot()).cross(p.surface_vector) + p.surface_moment;
+      area += p.surface_area;
+      reach = std::max(reach, (p.centroid - m.pivot()).norm());
+      flat += p.surface_area * p.normal;
+      // A patch's vector area is its area along (nearly) the flat panel's normal.
+      flat_mismatch = std::max(flat_mismatch, (p.surface_vector - p.surface_area * p.normal).norm() /
+                                                  p.surface_area);
+    }
+    EXPECT_LT(force.norm(), 1e-13 * area) << v.name;
+    EXPECT_LT(moment.norm(), 1e-13 * area * reach) << v.name;
+    // The CSDL, not fore-aft symmetric, is not closed by the old weights, so the check above is
+    // not empty there; and everywhere the new weights stay
+    // within the panels' own tilt (h/R ≲ 0.4 at these counts) of the old.
+    if (b == 0) {  // the symmetric ones close anyway
+      EXPECT_GT(flat.norm(), 1e3 * force.norm());
+    }
+    EXPECT_LT(flat_mismatch, 0.4) << v.name;
+  }
+}
+
+// The upper half of a sphere's patches (z > 0) has the vector area of its shadow, πR² along
+// +z: the half's boundary is the equator, whose points the patches take on the true outline.
+// What is left is the polygon the pieces cut the equator into, cosine-spaced with the square
+// root of the poles, where Richardson over m = 2, 4 cannot remove the h² term: measured
+// −1.6e-4 at 24 x 24 and −3.8e-5 at 48 x 48 (second order), against +1.75e-3 and +4.4e-4 for
+// the old weights (the patch areas along the flat panels' normals, which overshoot the shadow
+// by the panels' tilt). Weights that missed the patch's curvature so fail the bound (3e-4 at
+// 24 x 24, falling as h²) six times over.
+TEST(Panelizer, HalfASpheresTruePatchesHaveTheVectorAreaOfItsShadow) {
+  const double R = 0.5;
+  for (int n : {24, 48}) {
+    const Mesh m = panelize(spheroid(1.0, 2 * R, n, n));
+    Eigen::Vector3d upper = Eigen::Vector3d::Zero();
+    double old_weights = 0.0;
+    for (const Panel& p : m.panels())
+      if (p.centroid.z() > 0.0) {
+        upper += p.surface_vector;
+        old_weights += p.surface_area * p.normal.z();
+      }
+    std::printf("upper half of the %d x %d sphere: vector area / pi R^2 - 1 = %.2e (old weights %.2e)\n",
+                n, n, upper.z() / (kPi * R * R) - 1.0, old_weights / (kPi * R * R) - 1.0);
+    EXPECT_NEAR(upper.z() / (kPi * R * R), 1.0, 3e-4 * std::pow(24.0 / n, 2));
+    EXPECT_LT(std::abs(upper.x()) + std::abs(upper.y()), 1e-13);
+  }
 }

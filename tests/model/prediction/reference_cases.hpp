@@ -25,7 +25,11 @@ struct ReferenceCase {
   std::string name;
   Vehicle vehicle;  // nt, nx: the finest mesh
   double exact = 0.0;
-  std::function<double(const PredictionWithError&)> value;
+  // The quantity from one mesh's coefficients and added mass.
+  std::function<double(const Coefficients&, const Matrix6&)> quantity;
+  double value(const PredictionWithError& p) const {
+    return quantity(p.finest.coefficients, p.finest.added_mass);
+  }
   std::function<std::optional<double>(const PredictionWithError&)> error;
   std::function<std::optional<double>(const PredictionWithError&)> order;
 };
@@ -60,7 +64,7 @@ inline ReferenceCase added_mass_case(double ld, int nt, int nx, int axis) {
   return {"L/D " + std::to_string(static_cast<int>(ld)) + " " + names[axis] + " " +
               std::to_string(nt) + "x" + std::to_string(nx),
           reference_spheroid(ld, nt, nx), exact,
-          [=](const PredictionWithError& p) { return p.finest.added_mass(axis, axis) / (rho * volume); },
+          [=](const Coefficients&, const Matrix6& m) { return m(axis, axis) / (rho * volume); },
           [=](const PredictionWithError& p) -> std::optional<double> {
             const double e = p.added_mass_error(axis, axis);
             if (std::isnan(e)) return std::nullopt;
@@ -80,7 +84,7 @@ inline ReferenceCase munk_case(double ld, int nt, int nx, double pitch_deg) {
               std::to_string(static_cast<int>(pitch_deg)) + " deg " + std::to_string(nt) + "x" +
               std::to_string(nx),
           reference_spheroid(ld, nt, nx, pitch_deg), exact,
-          [](const PredictionWithError& p) { return p.finest.coefficients.cm; },
+          [](const Coefficients& k, const Matrix6&) { return k.cm; },
           [](const PredictionWithError& p) { return p.cm.error; },
           [](const PredictionWithError& p) { return p.cm.order; }};
 }
@@ -91,7 +95,7 @@ inline ReferenceCase sphere_wall_case(double gap_over_d, int nt, int nx) {
               "x" + std::to_string(nx),
           reference_spheroid(1.0, nt, nx, 0.0, gap_over_d),
           reference::SphereNearWall(gap_over_d).cs(),
-          [](const PredictionWithError& p) { return p.finest.coefficients.cs; },
+          [](const Coefficients& k, const Matrix6&) { return k.cs; },
           [](const PredictionWithError& p) { return p.cs.error; },
           [](const PredictionWithError& p) { return p.cs.order; }};
 }
@@ -109,11 +113,11 @@ inline ReferenceCase spheroid_wall_case(double ld, double gap_over_d, double pit
                      std::to_string(nx);
   if (cm)
     return {name, reference_spheroid(ld, nt, nx, pitch_deg, gap_over_d), mfs.cm,
-            [](const PredictionWithError& p) { return p.finest.coefficients.cm; },
+            [](const Coefficients& k, const Matrix6&) { return k.cm; },
             [](const PredictionWithError& p) { return p.cm.error; },
             [](const PredictionWithError& p) { return p.cm.order; }};
   return {name, reference_spheroid(ld, nt, nx, pitch_deg, gap_over_d), mfs.cs,
-          [](const PredictionWithError& p) { return p.finest.coefficients.cs; },
+          [](const Coefficients& k, const Matrix6&) { return k.cs; },
           [](const PredictionWithError& p) { return p.cs.error; },
           [](const PredictionWithError& p) { return p.cs.order; }};
 }
@@ -147,6 +151,12 @@ inline Judged judge(const ReferenceCase& c, const ErrorEstimateOptions& estimate
               j.name.c_str(), j.value, j.exact, j.value - j.exact,
               j.error ? format_significant(*j.error, 3).c_str() : "missing", j.width(),
               j.order ? format_fixed(*j.order, 2).c_str() : "-", j.method.c_str());
+  // Every mesh's value, to judge another rule on the same solutions.
+  std::printf("  levels exact %.12g", c.exact);
+  for (std::size_t k = 0; k < p.meshes.size(); ++k)
+    std::printf(" %dx%d %.12g", p.meshes[k].around, p.meshes[k].along,
+                c.quantity(p.coefficients_on[k], p.added_mass_on[k]));
+  std::printf("\n");
   return j;
 }
 

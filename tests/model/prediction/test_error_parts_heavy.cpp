@@ -18,9 +18,8 @@ double value_at(const ReferenceCase& c, PanelCount n) {
   Vehicle v = c.vehicle;
   v.nt = n.around;
   v.nx = n.along;
-  PredictionWithError p;
-  p.finest = predict(panelize(v, profile), flow_for(v), options);
-  return c.value(p);
+  const Prediction p = predict(panelize(v, profile), flow_for(v), options);
+  return c.quantity(p.coefficients, p.added_mass);
 }
 
 // predict_with_error() refines around and along apart and adds the two parts: the error of a
