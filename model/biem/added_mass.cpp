@@ -1,6 +1,8 @@
 // Added mass from the unit-motion potentials.
 #include "model/biem/added_mass.hpp"
 
+#include "model/biem/pressure_forces.hpp"
+
 namespace tl::model {
 
 Eigen::MatrixXd generalized_normals(const Mesh& mesh) {
@@ -11,17 +13,6 @@ Eigen::MatrixXd generalized_normals(const Mesh& mesh) {
     n.block<1, 3>(i, 3) = (p.centroid - mesh.pivot()).cross(p.normal).transpose();
   }
   return n;
-}
-
-Eigen::MatrixXd surface_weights(const Mesh& mesh) {
-  Eigen::MatrixXd w(mesh.size(), 6);
-  for (int i = 0; i < mesh.size(); ++i) {
-    const Panel& p = mesh.panel(i);
-    w.block<1, 3>(i, 0) = p.surface_vector.transpose();
-    w.block<1, 3>(i, 3) =
-        ((p.centroid - mesh.pivot()).cross(p.surface_vector) + p.surface_moment).transpose();
-  }
-  return w;
 }
 
 Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& mode_potentials, double density) {

@@ -13,15 +13,10 @@ namespace tl::model {
 // the body surface for a unit velocity in each of surge, sway, heave, roll, pitch, yaw.
 Eigen::MatrixXd generalized_normals(const Mesh& mesh);
 
-// The generalized normals integrated over each panel's true patch, N x 6: (a, (c − pivot) × a
-// + m) with a = Panel::surface_vector and m = surface_moment, the weights of ∬ f n_j dS for f
-// constant on each panel. Each column sums to zero over a closed body (true_surface.hpp).
-Eigen::MatrixXd surface_weights(const Mesh& mesh);
-
 // m_ij = −ρ Σ_k φ_i,k w_j,k, with φ_i the potential of unit motion i (∂φ_i/∂n = n_i, normal
-// into the fluid) and w = surface_weights(mesh). Kg for translations, kg·m for couplings,
-// kg·m² for rotations, about mesh.pivot(). Symmetrized: the discrete matrix is symmetric only
-// to discretization error.
+// into the fluid) and w = surface_weights(mesh) (pressure_forces.hpp). Kg for translations, kg·m
+// for couplings, kg·m² for rotations, about mesh.pivot(). Symmetrized: the discrete matrix is
+// symmetric only to discretization error.
 Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& mode_potentials, double density);
 
 }  // namespace tl::model

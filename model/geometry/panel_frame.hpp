@@ -22,10 +22,10 @@ struct Panel {
   // centroid, ∬ (r − centroid) × n dS. The loads and the added mass integrate the pressure and
   // the potential over the vector area and the moment, whose sums over a closed body are zero,
   // so that a constant gives exactly no force and no moment (docs/biem.md).
-  double surface_area = 0.0;                                    // m²
-  Eigen::Vector3d surface_vector = Eigen::Vector3d::Zero();     // m²
-  Eigen::Vector3d surface_moment = Eigen::Vector3d::Zero();     // m³
-  bool triangle = false;                   // two corners coincide
+  double surface_area = 0.0;                                 // m²
+  Eigen::Vector3d surface_vector = Eigen::Vector3d::Zero();  // m²
+  Eigen::Vector3d surface_moment = Eigen::Vector3d::Zero();  // m³
+  bool triangle = false;                                     // two corners coincide
 };
 
 // Builds a Panel from corners ordered so that (c2 - c0) x (c3 - c1) points out of the body.

@@ -196,8 +196,8 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
       // then taken about the panel's centroid.
       const SurfacePatch patch =
           surface_patch(profile,
-                        {on_surface.at(k, l), on_surface.at(k + 1, l),
-                         on_surface.at(k + 1, l + 1), on_surface.at(k, l + 1)},
+                        {on_surface.at(k, l), on_surface.at(k + 1, l), on_surface.at(k + 1, l + 1),
+                         on_surface.at(k, l + 1)},
                         pivot);
       p.surface_area = patch.area;
       p.surface_vector = rot * patch.vector;

@@ -53,8 +53,8 @@ SurfacePatch projected_patch(const Profile& profile, const std::array<Vector3d, 
       // The triangles (p00 p10 p11) and (p00 p11 p01), whose vector areas sum to the piece's.
       const Vector3d v1 = 0.5 * (p10 - p00).cross(p11 - p00);
       const Vector3d v2 = 0.5 * (p11 - p00).cross(p01 - p00);
-      out.moment += ((p00 + p10 + p11) / 3.0 - about).cross(v1) +
-                    ((p00 + p11 + p01) / 3.0 - about).cross(v2);
+      out.moment +=
+          ((p00 + p10 + p11) / 3.0 - about).cross(v1) + ((p00 + p11 + p01) / 3.0 - about).cross(v2);
     }
   }
   return out;
@@ -144,7 +144,7 @@ double offset_to_collocate_on_surface(const Profile& profile, CornerGrid& g) {
       for (int l = 0; l <= nt / 2; ++l) {
         Vector3d c = moved[static_cast<std::size_t>(k * (nt + 1) + l)];
         if (l == 0 || 2 * l == nt || k == 0 || k == nx) c.y() = 0.0;  // on the mirror plane
-        if (k == 0 || k == nx) c.z() = 0.0;                            // the pole stays on the axis
+        if (k == 0 || k == nx) c.z() = 0.0;                           // the pole stays on the axis
         g.at(k, l) = c;
         g.at(k, nt - l) = Vector3d(c.x(), -c.y(), c.z());
       }

@@ -61,10 +61,13 @@ Breakdown breakdown(const Mesh& mesh, const reference::SphereNearWall& exact) {
 // whole prediction about two sagittas ((π/n)²) low (−3.3 % at 24, −0.81 % at 48 measured); the
 // panelizer's panels straddle the surface, their centroids half as deep (the offset converges to
 // 1e-5 of the sagitta and the centroid is linear in the corners: 0.5 ± 0.01), and the prediction
-// is within a quarter of a sagitta (−0.29 % = 0.17 sagitta at 24, −0.04 % = 0.10 at 48 measured;
-// 0.33 and 0.19 with the centroids on the surface, +0.83 % at 48 — the solve's own error, which
-// the old gradient's −0.95 % used to hide). The integration alone (midpoint rule on the true
-// patches) is second order at about half a sagitta (0.48 measured: 0.6 allowed).
+// is within half a sagitta (−0.66 % = 0.38 sagitta at 24, −0.13 % = 0.31 at 48 measured; 0.33
+// and 0.19 with the centroids on the surface, +0.83 % at 48 — the solve's own error, which the
+// old gradient's −0.95 % used to hide). The integration alone (midpoint rule: the pressure at
+// the centroid times the true patch's vector area) is second order at 0.7 of a sagitta (0.71
+// measured at both counts: 0.8 allowed). It was 0.48 with the patch's area along the flat
+// panel's normal, which was closer only because it dropped the constant of Cp (any other
+// constant gave another answer, and the unbounded CSDL a drag): docs/biem.md.
 TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
   const double gap = 0.1, R = 0.5;
   const reference::SphereNearWall exact(gap);
@@ -88,8 +91,8 @@ TEST(AccuracyDiagnosis, SphereNearTheWallStageByStage) {
     EXPECT_GT(b.depth, 0.3 * sagitta);
     EXPECT_NEAR(a.depth / b.depth, 0.5, 0.01);
     EXPECT_LT(b.total, -1.5 * sagitta);
-    EXPECT_LT(std::abs(a.total), 0.25 * sagitta);
-    EXPECT_LT(std::abs(a.integration), 0.6 * sagitta);
+    EXPECT_LT(std::abs(a.total), 0.5 * sagitta);
+    EXPECT_LT(std::abs(a.integration), 0.8 * sagitta);
   }
 }
 
@@ -137,10 +140,13 @@ SpheroidBreakdown spheroid_breakdown(int nt, int nx, const reference::MfsResult&
 
 // Measured before this round (3 x 3 least-squares gradient, centroids on the surface), 20 x 80
 // and 40 x 80: integration −0.06 %, +0.04 %; the exact φ's gradient −8.35 %, −2.31 %; the
-// prediction −6.03 %, −1.68 %: the gradient carried the error. Now the gradient adds nothing
-// measurable to the integration (−0.09 %, +0.03 %) and the prediction is +0.09 %, +0.06 %. The
-// bounds: the gradient stage within 0.5 % (the goal for Cs, which the old gradient
-// missed by 4.6 and 17 times), and the prediction at 40 x 80 within that goal.
+// prediction −6.03 %, −1.68 %: the gradient carried the error. Now the gradient adds little to
+// the integration (−0.40 → −0.46 % at 20 x 80, −0.06 → −0.06 % at 40 x 80) and the prediction is
+// −0.29 %, −0.04 %. The integration over the true patches' vector areas is −0.40 % and −0.06 %
+// (with the flat panels' normals, which do not close, it was −0.02 % and +0.04 %: the
+// midpoint rule's own second-order error, now exposed, is mostly around). The bounds: the
+// gradient stage within 0.5 % (the goal for Cs, which the old gradient missed by 4.6
+// and 17 times), and the prediction at 40 x 80 within that goal.
 TEST(AccuracyDiagnosis, SpheroidNearTheWallStageByStage) {
   const reference::SpheroidNearWall& ref = reference::kSpheroidNearWall[2];
   ASSERT_EQ(ref.gap_over_d, 0.2);

@@ -140,10 +140,11 @@ TEST(ConvergenceHeavy, SphereSuctionNearTheWallIsSecondOrderAndApproachesTheImag
 
 TEST(ConvergenceHeavy, CsdlNumericalDragVanishesWithPanelsAroundAndAlong) {
   // d'Alembert: the unbounded CSDL vehicle has no drag. With the index-difference gradient
-  // (issue 10, second round) the 900-panel mesh shows −4.8e-3 (it was 2.4e-3 with the 3 x 3
-  // least-squares gradient), now set by the 15 around: doubling along alone gives −3.4e-3,
-  // doubling around too −0.80e-3. So both are doubled here, and second order must divide it
-  // by at least 4 (measured 6).
+  // (issue 10, second round) and the flat-normal weights the 900-panel mesh showed −4.8e-3, set
+  // by the 15 around. Over the true patches (fourth round) it is −1.44e-3, set by the 60 along
+  // (−1.67e-3 at 30 x 60, +3.1e-4 at 15 x 120). So both are doubled here, and second order must
+  // divide it by at least 4 (measured 3e-6 at 30 x 120: the sign changes near there; −8.8e-5 at
+  // 60 x 120).
   double cx[2];
   const int nt[2] = {15, 30}, nx[2] = {60, 120};
   for (int i = 0; i < 2; ++i) {

@@ -178,7 +178,8 @@ TEST(Panelizer, EllipticSpheroidVolumeConvergesToFourThirdsPiABC) {
 // flat-area weights they replaced, true-surface area times the flat panel's normal, left
 // |Σ n A| = 2.6e-4 of the CSDL's area at 15 x 60, which was 94 % of its numerical drag
 // (docs/biem.md). Checked on bodies with blunt ends, elliptic sections and pitch about a pivot
-// off the centre; what is left is rounding (1e-13 of the area, of the area times the reach from the pivot).
+// off the centre; what is left is rounding (1e-13 of the area, of the area times the reach from the
+// pivot).
 TEST(Panelizer, TruePatchesCloseSoAConstantPressureGivesNoForceAndNoMoment) {
   Vehicle csdl = read_inp(TL_SOURCE_DIR "/examples/csdl666.inp");
   csdl.placement.pitch = 8 * kPi / 180;
@@ -201,8 +202,8 @@ TEST(Panelizer, TruePatchesCloseSoAConstantPressureGivesNoForceAndNoMoment) {
       reach = std::max(reach, (p.centroid - m.pivot()).norm());
       flat += p.surface_area * p.normal;
       // A patch's vector area is its area along (nearly) the flat panel's normal.
-      flat_mismatch = std::max(flat_mismatch, (p.surface_vector - p.surface_area * p.normal).norm() /
-                                                  p.surface_area);
+      flat_mismatch = std::max(
+          flat_mismatch, (p.surface_vector - p.surface_area * p.normal).norm() / p.surface_area);
     }
     EXPECT_LT(force.norm(), 1e-13 * area) << v.name;
     EXPECT_LT(moment.norm(), 1e-13 * area * reach) << v.name;
@@ -235,8 +236,9 @@ TEST(Panelizer, HalfASpheresTruePatchesHaveTheVectorAreaOfItsShadow) {
         upper += p.surface_vector;
         old_weights += p.surface_area * p.normal.z();
       }
-    std::printf("upper half of the %d x %d sphere: vector area / pi R^2 - 1 = %.2e (old weights %.2e)\n",
-                n, n, upper.z() / (kPi * R * R) - 1.0, old_weights / (kPi * R * R) - 1.0);
+    std::printf(
+        "upper half of the %d x %d sphere: vector area / pi R^2 - 1 = %.2e (old weights %.2e)\n", n,
+        n, upper.z() / (kPi * R * R) - 1.0, old_weights / (kPi * R * R) - 1.0);
     EXPECT_NEAR(upper.z() / (kPi * R * R), 1.0, 3e-4 * std::pow(24.0 / n, 2));
     EXPECT_LT(std::abs(upper.x()) + std::abs(upper.y()), 1e-13);
   }

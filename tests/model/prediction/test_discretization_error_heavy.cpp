@@ -1,4 +1,4 @@
-// The discretization-error estimate's honesty over every reference case (heavy: ~1-2 min).
+// The discretization-error estimate's honesty over every reference case (heavy: ~12 s at rest).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,7 +14,9 @@ namespace {
 // estimates are counted apart (they are honest, not covered): at most one in five, and every
 // case at 24 or more around must have one. The width is judged only where the true error is
 // above the estimate's stated resolution (1e-4 relative), below which errors of the panels
-// around and along may cancel and any estimate is "wide".
+// around and along may cancel and any estimate is "wide". Measured: 36 of 36 inside, 33 of the
+// 34 judged within 3× (docs/biem.md prints the table; each case's `levels` line gives its five
+// values, on which another rule can be judged without solving again).
 TEST(DiscretizationErrorHeavy, IsHonestOverTheReferenceCases) {
   std::vector<ReferenceCase> cases;
   for (int n : {16, 24, 32}) {

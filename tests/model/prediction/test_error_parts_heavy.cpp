@@ -27,8 +27,9 @@ double value_at(const ReferenceCase& c, PanelCount n) {
 // parts are of opposite sign (the sphere's Cs, the Munk moment) and where one is not yet
 // converging at one order (the spheroid's Cs around, near the wall): the mixed term
 // f(a, b) − f(a, M) − f(N, b) + f(N, M) is at most a tenth of the two one-way changes at the
-// estimate's own ratios (measured ≤ 5.4 % on the 36 reference cases), so it stays inside the
-// quarter of each part that the estimate adds as its margin. Prints every level, the diagnosis
+// estimate's own ratios (measured ≤ 2.8 % on these four, 0.3–0.8 % at the smallest ratios,
+// since the loads integrate over the true patches; ≤ 5.4 % on the 36 cases with the earlier
+// weights), so it stays inside the quarter of each part that the estimate adds as its margin. Prints every level, the diagnosis
 // docs/biem.md quotes.
 TEST(ErrorPartsHeavy, AroundAndAlongAdd) {
   const ErrorEstimateOptions o;
