@@ -15,8 +15,9 @@
 namespace tl::model {
 namespace {
 
-// 24 x 24 = 576 panels (the example sphere's count) at gap/D 0.1: −0.29 % against the series
-// now, −6.1 % when the corners were on the surface and the centroids a sagitta inside it
+// 24 x 24 = 576 panels (the example sphere's count) at gap/D 0.1: −0.66 % against the series
+// now (−0.29 % with the flat-normal weights, whose tilt surplus offset part of the solve's
+// deficit), −6.1 % when the corners were on the surface and the centroids a sagitta inside it
 // (docs/biem.md, "Where the error came from"). 1 % is the bound for the defaults, and
 // an inscribed mesh, a lost surface area or a wrong image fails it several times over.
 TEST(Accuracy, SphereAtTheExamplesCountIsWithinOnePercentOfTheImageSeries) {
@@ -40,8 +41,8 @@ TEST(Accuracy, SphereAtTheExamplesCountIsWithinOnePercentOfTheImageSeries) {
 // examples/spheroid-6.toml's own 16 x 60 = 960 panels at gap/D 0.1 against the converged MFS.
 // It was −9.1 % low (docs/biem.md): the 3 x 3 least-squares gradient averaged the slope around
 // over the neighbouring rings, which costs (h_ξ²/3) ∂³φ/∂ξ²∂η on the spheroid's long panels.
-// Now +0.14 % (measured); 1 % is the bound for the defaults, which the old gradient
-// fails nine times over.
+// Now −0.45 % (measured; +0.14 % with the flat-normal weights); 1 % is the bound for
+// the defaults, which the old gradient fails nine times over.
 TEST(Accuracy, SpheroidAtItsExampleCountIsWithinOnePercentOfTheMfs) {
   const reference::SpheroidNearWall& ref = reference::kSpheroidNearWall[1];
   ASSERT_EQ(ref.gap_over_d, 0.1);

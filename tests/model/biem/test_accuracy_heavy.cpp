@@ -40,10 +40,11 @@ Solved run(double l_over_d, int nt, int nx, double gap, double pitch_deg) {
   return {predict(panelize(v, profile), flow_for(v), o), profile.volume()};
 }
 
-// The sphere at 48 x 48 = 2304 panels against the image series. Measured: Cs −0.08 % (gap/D
-// 0.05), −0.04 % (0.1), +0.01 % (0.5); the goals are 0.5 % (gap/D >= 0.1) and 2 %
-// (0.05). The added mass parallel to the wall: +0.09 … +0.11 % against the goal of 0.2 % (it
-// was +0.4 % with the centroids on the surface and −0.46 % on the inscribed mesh).
+// The sphere at 48 x 48 = 2304 panels against the image series. Measured: Cs −0.17 % (gap/D
+// 0.05), −0.13 % (0.1), −0.08 % (0.5) over the true patches (−0.08, −0.04, +0.01 % with the
+// flat-normal weights); the goals are 0.5 % (gap/D >= 0.1) and 2 % (0.05). The added
+// mass parallel to the wall: +0.04 … +0.06 % against the goal of 0.2 % (+0.09 … +0.11 % with the
+// flat-normal weights, +0.4 % with the centroids on the surface, −0.46 % on the inscribed mesh).
 TEST(AccuracyHeavy, SphereNearTheWallAgainstTheImageSeries) {
   for (double gap : {0.05, 0.1, 0.5}) {
     const reference::SphereNearWall exact(gap);
@@ -57,8 +58,8 @@ TEST(AccuracyHeavy, SphereNearTheWallAgainstTheImageSeries) {
   }
 }
 
-// Unbounded L/D 6 at 40 x 80 = 3200 panels: k1, k2 against Lamb (goal 0.5 %; measured −0.15 %
-// and +0.26 %), and the Munk moment at 5° (goal 0.5 %; measured +0.05 %, was +0.96 %).
+// Unbounded L/D 6 at 40 x 80 = 3200 panels: k1, k2 against Lamb (goal 0.5 %; measured −0.07 %
+// and +0.16 %), and the Munk moment at 5° (goal 0.5 %; measured −0.06 %, was +0.96 %).
 TEST(AccuracyHeavy, SpheroidAddedMassAndMunkMomentAgainstLamb) {
   const reference::Lamb k = reference::lamb_coefficients(3.0, 0.5);
   const Solved flat = run(6.0, 40, 80, 0.0, 0.0);
@@ -77,8 +78,9 @@ TEST(AccuracyHeavy, SpheroidAddedMassAndMunkMomentAgainstLamb) {
 
 // The spheroids near the wall at 40 x 80 (L/D 6) and 40 x 100 (L/D 8) against the MFS, at the
 // issue's goals: Cs within 0.5 % for gap/D >= 0.1 and 2 % at 0.05, Cm within 0.5 %. Measured:
-// +0.03 … +0.11 % in Cs for every case, +0.06 % in Cm at ±5° (they were −1.5 … −1.8 % in Cs
-// and +0.7 % in Cm with the 3 x 3 least-squares gradient and the centroids on the surface).
+// −0.06 … +0.01 % in Cs for every case, −0.05 % in Cm at ±5° (+0.03 … +0.11 % and +0.06 % with
+// the flat-normal weights; −1.5 … −1.8 % in Cs and +0.7 % in Cm with the 3 x 3 least-squares
+// gradient and the centroids on the surface).
 TEST(AccuracyHeavy, SpheroidsNearTheWallAgainstTheMfs) {
   for (const reference::SpheroidNearWall& c : reference::kSpheroidNearWall) {
     if (c.gap_over_d < 0.1 && c.l_over_d == 8) continue;  // the slowest case; L/D 6 covers it
