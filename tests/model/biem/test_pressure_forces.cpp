@@ -31,7 +31,7 @@ Mesh pitched_csdl() {
 // A closed body in a fluid at one pressure feels nothing: p∞ (or the 1 of Cp = 1 − |V|²/U²)
 // must integrate to no force and no moment, and a potential constant over the body to no added
 // mass. The weights close to rounding (1e-13 of q times the area, times the reach from the
-// pivot for moments). The flat-normal weights they replaced gave |F| = 2.6e-4 q A here, so a
+// pivot for moments). The flat-normal weights they replaced gave |F| = 2.3e-4 q A here, so a
 // constant of Cp's size would have shown a force a billion times this bound.
 TEST(PressureForces, AConstantPressureGivesNoForceNoMomentAndNoAddedMass) {
   const Mesh mesh = pitched_csdl();

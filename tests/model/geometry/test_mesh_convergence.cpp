@@ -176,7 +176,7 @@ TEST(Panelizer, EllipticSpheroidVolumeConvergesToFourThirdsPiABC) {
 // (Panel::surface_vector, surface_moment): over a closed body they must sum to zero, so that a
 // constant pressure (p∞, or the 1 of Cp = 1 − |V|²/U²) gives no force and no moment at all. The
 // flat-area weights they replaced, true-surface area times the flat panel's normal, left
-// |Σ n A| = 2.6e-4 of the CSDL's area at 15 x 60, which was 94 % of its numerical drag
+// |Σ n A| = 2.3e-4 of the CSDL's area at 15 x 60 (measured here), most of its numerical drag
 // (docs/biem.md). Checked on bodies with blunt ends, elliptic sections and pitch about a pivot
 // off the centre; what is left is rounding (1e-13 of the area, of the area times the reach from the
 // pivot).
@@ -207,10 +207,13 @@ TEST(Panelizer, TruePatchesCloseSoAConstantPressureGivesNoForceAndNoMoment) {
     }
     EXPECT_LT(force.norm(), 1e-13 * area) << v.name;
     EXPECT_LT(moment.norm(), 1e-13 * area * reach) << v.name;
-    // The CSDL, not fore-aft symmetric, is not closed by the old weights, so the check above is
-    // not empty there; and everywhere the new weights stay
-    // within the panels' own tilt (h/R ≲ 0.4 at these counts) of the old.
-    if (b == 0) {  // the symmetric ones close anyway
+    // The CSDL and the pitched elliptic spheroid are not closed by the old weights (measured
+    // 2.3e-4 and 2.5e-4 of the area), so the check above is not empty there (the capped
+    // cylinder closes by symmetry anyway); and everywhere the new weights stay within the
+    // panels' own tilt (h/R ≲ 0.4 at these counts) of the old.
+    std::printf("%s: |sum a| / A = %.1e, |sum A n| / A = %.1e\n", v.name.c_str(),
+                force.norm() / area, flat.norm() / area);
+    if (b < 2) {
       EXPECT_GT(flat.norm(), 1e3 * force.norm());
     }
     EXPECT_LT(flat_mismatch, 0.4) << v.name;
