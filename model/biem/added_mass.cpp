@@ -1,6 +1,8 @@
 // Added mass from the unit-motion potentials.
 #include "model/biem/added_mass.hpp"
 
+#include "model/biem/pressure_forces.hpp"
+
 namespace tl::model {
 
 Eigen::MatrixXd generalized_normals(const Mesh& mesh) {
@@ -13,12 +15,9 @@ Eigen::MatrixXd generalized_normals(const Mesh& mesh) {
   return n;
 }
 
-Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& normals,
-                   const Eigen::MatrixXd& mode_potentials, double density) {
-  Eigen::VectorXd area(mesh.size());
-  for (int i = 0; i < mesh.size(); ++i) area(i) = mesh.panel(i).surface_area;
+Matrix6 added_mass(const Mesh& mesh, const Eigen::MatrixXd& mode_potentials, double density) {
   // −ρ ∬ φ_i n_j dS: the kinetic energy of the fluid, −½ρ ∬ φ ∂φ/∂n dS with n into the fluid.
-  const Matrix6 m = -density * mode_potentials.transpose() * area.asDiagonal() * normals;
+  const Matrix6 m = -density * mode_potentials.transpose() * surface_weights(mesh);
   return 0.5 * (m + m.transpose());
 }
 

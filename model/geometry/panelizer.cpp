@@ -182,19 +182,22 @@ BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile) {
   BodyFrameMesh out;
   out.nt = nt;
   out.nx = nx;
-  out.surface_area.reserve(static_cast<std::size_t>(nt) * nx);
+  out.pivot = vehicle.pivot;
+  out.patches.reserve(static_cast<std::size_t>(nt) * nx);
   for (int k = 0; k < nx; ++k)
     for (int l = 0; l < nt; ++l)
-      out.surface_area.push_back(surface_patch_area(
-          profile, {on_surface.at(k, l), on_surface.at(k + 1, l), on_surface.at(k + 1, l + 1),
-                    on_surface.at(k, l + 1)}));
+      out.patches.push_back(surface_patch(profile,
+                                          {on_surface.at(k, l), on_surface.at(k + 1, l),
+                                           on_surface.at(k + 1, l + 1), on_surface.at(k, l + 1)},
+                                          out.pivot));
   out.corners = std::move(body.corner);
   return out;
 }
 
 Mesh place_mesh(const BodyFrameMesh& body, const Vehicle& vehicle, const Profile& profile) {
-  if (body.nt != vehicle.nt || body.nx != vehicle.nx)
-    throw InputError("", 0, "panels", "the body-frame mesh was made for another panel count");
+  if (body.nt != vehicle.nt || body.nx != vehicle.nx || body.pivot != vehicle.pivot)
+    throw InputError("", 0, "panels",
+                     "the body-frame mesh was made for another panel count or pivot");
   const int nt = body.nt, nx = body.nx;
   const std::optional<double> wall_height = resolve_wall_height(vehicle, profile);
   const Eigen::Matrix3d rot = pitch_rotation(vehicle.placement.pitch);
@@ -211,7 +214,12 @@ Mesh place_mesh(const BodyFrameMesh& body, const Vehicle& vehicle, const Profile
   for (int k = 0; k < nx; ++k) {
     for (int l = 0; l < nt; ++l) {
       Panel p = make_panel({at(k, l), at(k + 1, l), at(k + 1, l + 1), at(k, l + 1)});
-      p.surface_area = body.surface_area[static_cast<std::size_t>(k) * nt + l];
+      // The true patch in the body frame about the pivot, turned with the body; its moment
+      // then taken about the panel's centroid.
+      const SurfacePatch& patch = body.patches[static_cast<std::size_t>(k) * nt + l];
+      p.surface_area = patch.area;
+      p.surface_vector = rot * patch.vector;
+      p.surface_moment = rot * patch.moment - (p.centroid - pivot).cross(p.surface_vector);
       panels.push_back(p);
     }
   }

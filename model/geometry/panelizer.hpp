@@ -6,6 +6,7 @@
 
 #include "model/geometry/mesh.hpp"
 #include "model/geometry/profile.hpp"
+#include "model/geometry/true_surface.hpp"
 #include "model/geometry/vehicle.hpp"
 
 namespace tl::model {
@@ -37,12 +38,14 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile);
 
 // Everything about a vehicle's mesh that does not depend on where it is placed: the corners in
 // the body frame (ring by ring, (nx + 1) x (nt + 1), moved to straddle the true surface) and
-// each panel's true-surface area. Most of panelize()'s time (the straddling offsets and the
-// patch areas), so a sweep makes it once per panel count (sweep_meshes).
+// each panel's true patch (area, vector area, moment about the pivot, in the body frame). Most
+// of panelize()'s time (the straddling offsets and the patches), so a sweep makes it once per
+// panel count (VehicleMeshes).
 struct BodyFrameMesh {
   int nt = 0, nx = 0;
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> corners;
-  std::vector<double> surface_area;  // panel k * nt + l
+  std::vector<SurfacePatch> patches;  // panel k * nt + l
 };
 BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile);
 

@@ -27,7 +27,7 @@ Vehicle spheroid() {
 
 TEST(SweepReuse, KeptBodyFramesArePlacedAsPanelizeWouldMakeThem) {
   // Two panel counts in turn (so that the kept body frames are looked up, not just made), at a
-  // gap, a pitch, a wall height and unbounded: every corner, centroid, normal and area must be
+  // gap, a pitch, a wall height and unbounded: every corner, centroid, normal and true patch must be
   // panelize()'s to the last bit, since the engine's own equality tests use these meshes.
   const Vehicle v = spheroid();
   const Profile profile(v);
@@ -56,6 +56,8 @@ TEST(SweepReuse, KeptBodyFramesArePlacedAsPanelizeWouldMakeThem) {
           EXPECT_EQ(g.normal, w.normal) << i;
           EXPECT_EQ(g.area, w.area) << i;
           EXPECT_EQ(g.surface_area, w.surface_area) << i;
+          EXPECT_EQ(g.surface_vector, w.surface_vector) << i;
+          EXPECT_EQ(g.surface_moment, w.surface_moment) << i;
         }
       }
     }
