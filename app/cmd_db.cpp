@@ -14,6 +14,7 @@
 #include "db/database.hpp"
 #include "db/reader.hpp"
 #include "db/recorder.hpp"
+#include "session/zero_drift.hpp"
 
 namespace {
 
@@ -165,7 +166,9 @@ void points(const std::string& file, long long run_id) {
     const double nan = std::nan("");
     std::cout << format(
         "%5d  %-16s  %8s  %7s  %10s  %7s  %9s  %9s  %9s  %9s  %5s  %8d  %s\n", p.number,
-        std::string(db::to_string(p.kind)).c_str(), number(p.speed_mps, 4).c_str(),
+        (p.closes_zero_id ? std::string("zero (closing)") : std::string(db::to_string(p.kind)))
+            .c_str(),
+        number(p.speed_mps, 4).c_str(),
         number(p.rpm, 0).c_str(), number(p.height_m, 4).c_str(),
         number(p.pitch_rad * 180 / std::numbers::pi, 2).c_str(),
         number(p.gap_over_d, 4).c_str(), number(r ? r->cs : nan, 5).c_str(),
@@ -173,6 +176,16 @@ void points(const std::string& file, long long run_id) {
         (r && r->calibration_id ? std::to_string(*r->calibration_id) : std::string("-")).c_str(),
         p.sequence, p.acquired_utc.c_str());
   }
+  // Each zero reading's drift, measured by its closing reading, through the run's calibration
+  // (a calibration session has none: its weights are hung relative to its one zero reading).
+  if (run.kind == db::RunKind::Calibration) return;
+  std::vector<db::PointRecord> stored;
+  for (const auto& rp : snapshot->points) stored.push_back(rp.point);
+  const auto calibration =
+      run.calibration_id ? reader.calibration(*run.calibration_id) : std::nullopt;
+  for (const auto& line :
+       tl::session::drift_lines(stored, calibration ? &calibration->matrix : nullptr))
+    std::cout << line << "\n";
 }
 
 void add_db_command(CLI::App& top) {

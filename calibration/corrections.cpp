@@ -1,4 +1,4 @@
-// Shaft-pressure load and window-deflection fit.
+// The zero line between two zero readings, the shaft-pressure load and the window-deflection fit.
 #include "calibration/corrections.hpp"
 
 #include <Eigen/LU>
@@ -10,6 +10,32 @@
 #include "common/error.hpp"
 
 namespace tl::calibration {
+
+ZeroLine zero_between(const ZeroReading& opening, const ZeroReading& closing, double t, double span,
+                      double rate_bound) {
+  if (!(span > 0) || !std::isfinite(span))
+    throw InputError("", 0, "closing zero reading",
+                     "must be taken after the opening one (seconds between them > 0)");
+  if (!(rate_bound >= 0)) throw InputError("", 0, "zero_drift_v_per_s", "must not be negative");
+  ZeroLine line;
+  const double a = std::clamp(t, 0.0, span);  // from the opening reading
+  const double b = span - a;                  // to the closing reading
+  const double w = a / span;
+  line.closing_weight = w;
+  line.volts = (1.0 - w) * opening.volts + w * closing.volts;
+  for (int k = 0; k < 6; ++k) {
+    line.sem(k) = std::hypot((1.0 - w) * opening.sem(k), w * closing.sem(k));
+    // A zero z(t) with |z'| ≤ R through both readings stays within z0 ± R a and z1 ± R b; the
+    // line z0 + s a (s the measured mean rate) lies inside, and the farthest z can be from it is
+    // (R ∓ s) a on one side, (R ± s) b on the other.
+    const double slope = (closing.volts(k) - opening.volts(k)) / span;
+    const double R = rate_bound + std::abs(slope);
+    const double above = std::min((R - slope) * a, (R + slope) * b);
+    const double below = std::min((R + slope) * a, (R - slope) * b);
+    line.departure_bound(k) = std::max({above, below, 0.0});
+  }
+  return line;
+}
 
 double shaft_pressure_change(const Manometer& manometer, double h, double h0) {
   return manometer.fluid_density * manometer.gravity * (h - h0) * manometer.height_unit;

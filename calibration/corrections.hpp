@@ -17,6 +17,33 @@ inline Load6 zero_corrected(const Load6& volts, const Load6& zero_volts) {
   return volts - zero_volts;
 }
 
+// A zero reading: each load cell's mean and its standard error, V.
+struct ZeroReading {
+  Load6 volts = Load6::Zero();
+  Load6 sem = Load6::Zero();
+};
+
+// The zero in force at a point taken between an opening and a closing zero reading (the tunnel
+// stopped before and after, the model in the same position). A drift measured by the two is a
+// recognised systematic effect, so it is corrected (GUM 3.2.4): the zero is the straight line in
+// time between the readings, with the standard error of that line from the two readings'
+// scatter. What the line cannot know is how the drift ran between them: a drift whose rate never
+// exceeds R departs from the line by at most the bound below, zero at both readings and largest
+// half-way. R = |s| + r, s the measured mean rate and r the rig's stated bound of the drift rate,
+// read here as how far the rate may stray from its mean: for a still zero (s ≈ 0) it is the
+// rig's bound as the uncorrected budget uses it, and a drift faster than the rig file states
+// (which the measurement shows) is not taken to have run at exactly its mean rate.
+struct ZeroLine {
+  Load6 volts = Load6::Zero();
+  Load6 sem = Load6::Zero();
+  Load6 departure_bound = Load6::Zero();  // half-width, V: rectangular ±bound about the line
+  double closing_weight = 0.0;            // (t − t0)/(t1 − t0), clamped to 0..1
+};
+// t and span in seconds from the opening reading: to the point and to the closing reading
+// (span > 0). rate_bound in V/s (≥ 0).
+ZeroLine zero_between(const ZeroReading& opening, const ZeroReading& closing, double t, double span,
+                      double rate_bound);
+
 // The manometer on the pressure tap in the end of the mounting shaft.
 struct Manometer {
   double fluid_density = rig_defaults::kManometerFluidDensity;  // kg/m³ (water by default)

@@ -30,6 +30,7 @@ ReducedPoint reduce_point(const PointInput& in) {
   require_finite(in.volts_sem, "volts_sem");
   require_finite(in.zero_volts, "zero_volts");
   require_finite(in.zero_sem, "zero_sem");
+  if (in.zero_departure_bound) require_finite(*in.zero_departure_bound, "zero_departure_bound");
   if (!in.balance.C.allFinite()) throw InputError("", 0, "calibration", "C is not finite");
   for (double x : {in.h, in.h0, in.sigma_h, in.sigma_h0, in.speed.sigma, in.seconds_since_zero,
                    in.type_b.shaft_radius_m, in.type_b.water_density_kgm3,

@@ -48,6 +48,11 @@ struct PointInput {
   // reading to this point, for its drift.
   TypeBUncertainties type_b;
   double seconds_since_zero = 0.0;
+  // When a closing zero reading brackets the point with the opening one, zero_volts and
+  // zero_sem are the line between them (zero_between) and this is the bound of the drift's
+  // departure from it, per channel: the zero_drift source, instead of rate·Δt from the opening
+  // reading alone.
+  std::optional<Load6> zero_departure_bound;
 };
 
 struct ReducedPoint {

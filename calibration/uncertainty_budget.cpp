@@ -104,11 +104,22 @@ UncertaintyBudget uncertainty_budget(const PointInput& in, const ReducedPoint& o
               "standard error σ/√n_eff of the point's mean, largest of the six channels",
               in.volts_sem, "normal");
   per_channel("zero_scatter",
-              "standard error σ/√n_eff of the zero reading's mean, largest of the six channels",
+              in.zero_departure_bound
+                  ? "standard error of the zero subtracted, the line in time between the opening "
+                    "and closing zero readings, from their σ/√n_eff, largest of the six channels"
+                  : "standard error σ/√n_eff of the zero reading's mean, largest of the six "
+                    "channels",
               in.zero_sem, "normal");
-  // Drift: the zero moved by an unknown amount within ±rate·Δt since it was read (rectangular:
-  // u = rate·Δt/√3), each channel on its own.
-  if (in.type_b.zero_drift_v_per_s > 0 && in.seconds_since_zero > 0)
+  // Drift: with a closing zero reading, the drift is corrected (the line between the two) and
+  // what is left is how far it may have strayed from the line; without one, the zero moved by an
+  // unknown amount within ±rate·Δt since it was read. Rectangular (u = half-width/√3), each
+  // channel on its own.
+  if (in.zero_departure_bound)
+    per_channel("zero_drift",
+                "departure of each channel's zero from the line between the opening and closing "
+                "zero readings (drift corrected), ±bound rectangular",
+                *in.zero_departure_bound / std::sqrt(3.0), "rectangular");
+  else if (in.type_b.zero_drift_v_per_s > 0 && in.seconds_since_zero > 0)
     per_channel("zero_drift",
                 "drift of each channel's zero between the zero reading and the point, "
                 "±rate·Δt rectangular",

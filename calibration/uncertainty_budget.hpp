@@ -55,6 +55,7 @@ struct UncertaintyBudget {
 // `input` to `reduced` (reduce_point's result for it). The sources, in this order:
 //   point_scatter, zero_scatter   the six means' σ/√n_eff (PointInput::volts_sem, zero_sem)
 //   zero_drift                     the zero's drift between the zero reading and the point
+//                                  (with a closing zero reading: its departure from the line)
 //   calibration_fit                C's statistical uncertainty, cov(c_ij, c_kl) = Σ_ik G_jl
 //   calibration_weights            each case's weight (C refitted: ∂C = ∂F Lᵀ G)
 //   calibration_arms               each sequence's lever arm, per axis (shared by its cases)

@@ -14,5 +14,7 @@ using Load6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 inline constexpr std::array<std::string_view, 6> kLoadNames = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+// The six load cells, channels 0-5 of the scan, as the calibration report names them.
+inline constexpr std::array<std::string_view, 6> kCellNames = {"l1", "l2", "l3", "l4", "l5", "l6"};
 
 }  // namespace tl

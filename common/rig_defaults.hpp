@@ -17,4 +17,9 @@ inline constexpr double kCalibrationWeightSigma = 5e-4;   // relative: weights c
 inline constexpr double kLeverArmSigma = 0.01 * units::kInch;  // arm positions to ±1/64 in
 inline constexpr double kZeroDriftRate = 5e-6;            // V/s: bound of a bridge's zero drift
 
+// A zero drift beyond this fraction of a load cell's largest signal is warned of at the end of a
+// tare or model position (docs/sessions.md): 1 % is the size of a good point's whole budget
+// (docs/uncertainty.md), so a drift above it would dominate the points if left uncorrected.
+inline constexpr double kZeroDriftWarning = 0.01;
+
 }  // namespace tl::rig_defaults

@@ -3,6 +3,7 @@
 #include "daq/mock_tunnel.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -211,7 +212,14 @@ Point MockTunnel::acquire(std::stop_token stop, const ProgressCallback& progress
   p.rate_hz = acq_.rate_hz;
   p.hardware_timed = true;
   p.scans = scans;
-  p.started = std::chrono::system_clock::now();
+  // On the mock's own clock, which its drift follows (a point's time is what a zero drift is
+  // interpolated in): the simulated seconds from an epoch, moved on to the wall clock when the
+  // wall has run ahead (an idle mock), so that no point is dated before it was asked for. The
+  // simulated seconds themselves, and so the points, do not depend on the wall clock.
+  const auto simulated = std::chrono::duration_cast<std::chrono::system_clock::duration>(
+      std::chrono::duration<double>(time_s_));
+  epoch_ = std::max(epoch_, std::chrono::system_clock::now() - simulated);
+  p.started = epoch_ + simulated;
   p.converter = "linear";
   p.raw.resize(scans * nch);
   p.volts.resize(scans * nch);

@@ -2,6 +2,7 @@
 // interface.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <mutex>
@@ -100,7 +101,10 @@ struct MockConfig {
 };
 
 // The simulated tunnel. Its clock is simulated: acquiring 60 s of scans takes as long as the
-// arithmetic (unless config.realtime). The state is read once at the start of each point.
+// arithmetic (unless config.realtime). The state is read once at the start of each point. Its
+// drift and its points' start times follow that clock, which runs only while it acquires (and
+// in advance()): the time an operator spends at a prompt of an interactive mock adds to the
+// points' times but not to the drift.
 class MockTunnel : public Device {
  public:
   explicit MockTunnel(MockConfig config = {}, LoadFunction load = {});
@@ -147,6 +151,8 @@ class MockTunnel : public Device {
   std::size_t scans_since_open_ = 0;
   bool unplugged_ = false;  // vanished with faults.stays_gone
   double time_s_ = 0.0;
+  // The wall-clock time of time_s_ = 0, moved on while the mock is idle (Point::started).
+  std::chrono::system_clock::time_point epoch_{};
   std::uint32_t maxdata_;
   std::vector<double> hum_phase_;
   std::mt19937_64 noise_rng_;

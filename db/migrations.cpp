@@ -197,6 +197,16 @@ CREATE TABLE reduction_budget (
 ) STRICT, WITHOUT ROWID;
 )sql";
 
+// v7 -> v8: a zero reading that closes another (taken at the end of the tare or of a model
+// position, the tunnel stopped again) names the opening zero it closes; the drift between the
+// two is then measured (docs/sessions.md, "The closing zero reading"). Opening zeros and every
+// point stored before have NULL.
+constexpr const char* kV7ToV8 = R"sql(
+ALTER TABLE points ADD COLUMN closes_zero_id INTEGER
+  REFERENCES points(id) ON DELETE CASCADE
+  CHECK (closes_zero_id IS NULL OR kind = 'zero');
+)sql";
+
 struct Step {
   int to;
   const char* description;
@@ -210,6 +220,7 @@ constexpr Step kSteps[] = {
     {5, "the recorder of each run", kV4ToV5},
     {6, "calibration and tare sessions as runs; clipped points", kV5ToV6},
     {7, "each reduction's uncertainty budget", kV6ToV7},
+    {8, "a closing zero reading names the zero it closes", kV7ToV8},
 };
 static_assert(sizeof kSteps / sizeof kSteps[0] == kSchemaVersion - 1,
               "one migration step per schema version after the first");

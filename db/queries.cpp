@@ -86,14 +86,14 @@ RunRecord read_run(SQLite::Database& db, SQLite::Statement& s) {
 
 // Column 15 is the raw blob, or NULL when the caller did not ask for it; column 16 the quality;
 // column 17 the point's number among its run's points of its kind (counted here, so a filtered
-// query still numbers the points as the whole run does).
+// query still numbers the points as the whole run does); column 18 the zero it closes.
 std::string point_select(bool with_raw) {
   return std::string(
              "SELECT id, run_id, sequence, kind, speed_mps, rpm, manometer_h_m, manometer_h0_m, "
              "height_m, pitch_rad, gap_over_d, acquired_utc, notes, channel_count, scan_count, ") +
          (with_raw ? "raw" : "NULL") +
          ", quality, (SELECT count(*) FROM points q WHERE q.run_id = points.run_id AND q.kind = "
-         "points.kind AND q.sequence <= points.sequence) FROM points ";
+         "points.kind AND q.sequence <= points.sequence), closes_zero_id FROM points ";
 }
 
 PointRecord read_point(SQLite::Database& db, SQLite::Statement& s) {
@@ -118,6 +118,7 @@ PointRecord read_point(SQLite::Database& db, SQLite::Statement& s) {
     p.raw.counts = decode_counts(raw.getBlob(), static_cast<std::size_t>(raw.getBytes()));
   p.quality = point_quality_from_string(s.getColumn(16).getString());
   p.number = s.getColumn(17).getInt();
+  p.closes_zero_id = get_optional_id(s.getColumn(18));
   SQLite::Statement c(db,
                       "SELECT mean_v, std_v, volts_per_count, volts_offset, clipped "
                       "FROM point_channels WHERE point_id = ? ORDER BY channel");

@@ -142,7 +142,10 @@ struct PointRecord {
   // stored before schema 6). The store sets quality from them when they are given.
   std::vector<int> clipped;
   PointQuality quality = PointQuality::Ok;
-  std::string acquired_utc;  // ISO-8601 UTC, filled in by the store when empty
+  // A zero reading taken at the end of a tare or of a model position (schema 8): the opening
+  // zero reading it closes, whose drift it measures. None for every other point.
+  std::optional<Id> closes_zero_id;
+  std::string acquired_utc;  // ISO-8601 UTC (the first scan's), filled in by the store when empty
   std::string notes;
 };
 

@@ -17,12 +17,14 @@ struct ChannelStatistics {
 };
 ChannelStatistics channel_statistics(const RawScans& raw);  // throws tl::StorageError if empty
 
-// One point to reduce again, with the zero reading to subtract (the nearest zero point before it
-// in the run; none when the run has no earlier zero point) and the reduction it has now.
+// One point to reduce again, with the zero reading to subtract (the nearest opening zero point
+// before it in the run; none when the run has no earlier zero point), the reduction it has now,
+// and the zero reading that closed that zero (none when the run stopped before it was taken).
 struct ReprocessPoint {
   PointRecord point;  // with raw counts
   std::optional<PointRecord> zero;
   std::optional<ReductionRecord> current;
+  std::optional<PointRecord> closing_zero;
 };
 
 // Everything a reprocessing needs, read in one snapshot: the run, its vehicle, the calibration

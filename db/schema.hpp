@@ -15,7 +15,8 @@ namespace tl::db {
 //      quality (ok/clipped) and clipped samples per channel; the session a calibration or fit
 //      came from
 //   7  each reduction's uncertainty budget (reduction_budget)
-inline constexpr int kSchemaVersion = 7;
+//   8  a closing zero reading names the opening zero it closes (points.closes_zero_id)
+inline constexpr int kSchemaVersion = 8;
 
 // Creates the version-1 tables in an empty database and stamps it as a TunnelLab database of
 // version 1 (application_id, meta rows, user_version = 1). A new database is made by this and

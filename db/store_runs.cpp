@@ -3,6 +3,7 @@
 #include <SQLiteCpp/Statement.h>
 
 #include <algorithm>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -234,8 +235,8 @@ Id Store::add_point(PointRecord p, std::optional<ReductionRecord> reduction) {
     Statement s(sql,
                 "INSERT INTO points (run_id, sequence, kind, speed_mps, rpm, manometer_h_m, "
                 "manometer_h0_m, height_m, pitch_rad, gap_over_d, acquired_utc, notes, "
-                "channel_count, scan_count, raw, quality) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                "channel_count, scan_count, raw, quality, closes_zero_id) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     s.bind(1, i64(p.run_id));
     s.bind(2, p.sequence);
     s.bind(3, std::string(to_string(p.kind)));
@@ -249,6 +250,7 @@ Id Store::add_point(PointRecord p, std::optional<ReductionRecord> reduction) {
     s.bind(14, p.raw.scans);
     s.bindNoCopy(15, blob.data(), static_cast<int>(blob.size()));
     s.bind(16, std::string(to_string(p.quality)));
+    bind_optional_id(s, 17, p.closes_zero_id);
     s.exec();
     const Id id = sql.getLastInsertRowid();
     Statement c(sql,
@@ -330,13 +332,21 @@ ReprocessPlan Store::reprocess_plan(Id run_id, Id calibration_id, std::vector<Id
                           record_ids(sql, RecordKind::CorrectionFit), "--fit");
           plan.fits.push_back(std::move(*fit));
         }
+        std::vector<PointRecord> all = queries::points(sql, run_id, true);
+        // The zero reading that closes each opening zero (the last, should there be several).
+        std::map<Id, const PointRecord*> closing;
+        for (const auto& p : all)
+          if (p.closes_zero_id) closing[*p.closes_zero_id] = &p;
         std::optional<PointRecord> last_zero;
-        for (auto& p : queries::points(sql, run_id, true)) {
-          if (p.kind == PointKind::Zero) {
-            last_zero = std::move(p);
+        for (auto& p : all) {
+          if (p.kind == PointKind::Zero && !p.closes_zero_id) {
+            last_zero = p;
           } else if (p.kind == PointKind::Measurement) {
             auto current = queries::current_reduction(sql, p.id);
-            plan.points.push_back({std::move(p), last_zero, std::move(current)});
+            std::optional<PointRecord> closed;
+            if (last_zero)
+              if (auto c = closing.find(last_zero->id); c != closing.end()) closed = *c->second;
+            plan.points.push_back({std::move(p), last_zero, std::move(current), std::move(closed)});
           }
         }
         return plan;

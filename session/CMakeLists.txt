@@ -21,6 +21,7 @@ add_library(tl_session STATIC
   session_run.cpp
   tare_session.cpp
   tunnel.cpp
+  zero_drift.cpp
 )
 target_link_libraries(tl_session PUBLIC tl_common tl_model tl_calibration tl_daq tl_db
   nlohmann_json::nlohmann_json)

@@ -21,6 +21,8 @@
 #include "session/records.hpp"
 #include "session/run_configuration.hpp"
 #include "session/session_context.hpp"
+#include "session/zero_drift.hpp"
+#include "db/utc_time.hpp"
 
 namespace tl::session {
 namespace {
@@ -162,18 +164,24 @@ class MeasurementRun {
         run_id_(run_id),
         calibrated_range_(calibrated_range) {}
 
-  // Every point in order; then, the run complete, the predicted curves.
+  // Every point in order, each position closed by a zero reading before the model moves on;
+  // then, the run complete, the predicted curves. A run that stops offers the closing zero
+  // reading of the position it stopped in (an interactive tunnel asks, and the operator may
+  // decline), except after a stop request (Ctrl-C, a closed terminal), which is obeyed at once.
   Outcome run() {
     try {
       for (std::size_t i = 0; i < script_.points.size(); ++i) {
         const PointPlan& plan = script_.points[i];
         if (ctx_.stop.stop_requested())
           return finish(false, "stopped before point " + std::to_string(i + 1));
-        if (!at_configuration(plan))
-          if (auto why = move_to_configuration(plan)) return finish(false, *why);
-        if (auto why = take_point(i, plan)) return finish(false, *why);
+        if (!at_configuration(plan)) {
+          if (!close_position()) return finish(false, "stopped by the operator");
+          if (auto why = move_to_configuration(plan)) return stop_in_position(*why);
+        }
+        if (auto why = take_point(i, plan)) return stop_in_position(*why);
       }
       ctx_.tunnel->set_flow(0.0, false);
+      close_position();
       // Before the run is marked complete, so that a window following it sees the whole curve
       // when the status changes.
       add_prediction_curves(script_, predictor_, sha_, ctx_.bench.store, ctx_.observer, ctx_.stop);
@@ -237,8 +245,81 @@ class MeasurementRun {
     rec.manometer_h_m = h0_ * ctx_.header.rig.manometer.height_unit;
     rec.manometer_h0_m = rec.manometer_h_m;
     zero_clipped_ = rec.quality == db::PointQuality::Clipped;
+    zero_utc_ = rec.acquired_utc;
     zero_id_ = store_point(std::move(rec), std::nullopt);
+    taken_.clear();
     return std::nullopt;
+  }
+
+  Outcome stop_in_position(const std::string& why) {
+    close_position();
+    return finish(false, why);
+  }
+
+  // The closing zero reading of the position the model is in: the tunnel stopped again, the model
+  // where it was, as for the opening one. The drift between the two is said (and warned of), and
+  // the points taken there are reduced again with the zero the line in time between the two
+  // readings (their new current reductions; the first ones stay). False when the operator stopped
+  // at a request; a position without its closing reading is counted, and said at the end.
+  bool close_position() {
+    if (!zero_) return true;  // no position, or its zero reading was not taken
+    const bool stopped = ctx_.stop.stop_requested();
+    std::optional<Acquired> closing;
+    std::optional<double> h0;
+    if (!stopped && ctx_.tunnel->set_flow(0.0, false) &&
+        (h0 = ctx_.tunnel->manometer(script_.manometer_h0)))
+      closing = ctx_.acquire("closing zero reading");
+    const std::size_t taken = taken_.size();
+    const std::optional<Acquired> opening = std::move(zero_);
+    zero_.reset();
+    if (!closing) {
+      unclosed_points_ += static_cast<int>(taken);
+      return h0.has_value() && !ctx_.stop.stop_requested();
+    }
+    db::PointRecord rec = point_record(closing->point, db::PointKind::Zero);
+    rec.height_m = prediction_.wall_height;
+    rec.pitch_rad = configuration_->second;
+    rec.gap_over_d = configuration_->first;
+    rec.manometer_h_m = rec.manometer_h0_m = *h0 * ctx_.header.rig.manometer.height_unit;
+    rec.closes_zero_id = zero_id_;
+    const bool clipped = rec.quality == db::PointQuality::Clipped;
+    const std::string closing_utc = rec.acquired_utc;
+    store_point(std::move(rec), std::nullopt);
+
+    const double span = db::seconds_between(zero_utc_, closing_utc);
+    std::vector<Load6> readings;
+    for (const auto& t : taken_) readings.push_back(t.m.now.mean);
+    const ZeroDrift drift =
+        zero_drift({opening->mean, opening->sem}, {closing->mean, closing->sem}, span, readings,
+                   &basis_.balance.C, ctx_.header.rig.zero_drift_warning);
+    ctx_.observer.say("gap/D " + format_fixed(configuration_->first, 3) + ", pitch " +
+                      format_fixed(configuration_->second / units::kRadiansPerDegree, 1) +
+                      " deg: " + drift_text(drift));
+    if (drift.any_warned()) {
+      ctx_.observer.say(drift_warning(drift));
+      ++warned_positions_;
+    }
+    ++closed_positions_;
+    if (clipped || zero_clipped_ || !(span > 0) || taken_.empty()) return true;
+    std::vector<db::ReductionRecord> again;
+    for (auto& t : taken_) {
+      t.m.closing_zero = CellReading{closing->mean, closing->sem};
+      t.m.closing_seconds = span;
+      const calibration::ReducedPoint reduced =
+          calibration::reduce_point(point_input(basis_, t.m, t.rho));
+      db::ReductionRecord red = reduction_record(
+          reduced, t.m.speed_mps, t.rho, t.clipped ? db::PointQuality::Clipped : db::PointQuality::Ok);
+      red.point_id = t.point_id;
+      red.calibration_id = calibration_id_;
+      red.fit_ids = fit_ids_;
+      red.zero_point_id = zero_id_;
+      const std::string why = "zero drift corrected: the zero is the line in time between its "
+                              "opening and closing zero readings";
+      red.notes = red.notes.empty() ? why : red.notes + "; " + why;
+      again.push_back(std::move(red));
+    }
+    ctx_.bench.store.add_reductions(again, true);
+    return true;
   }
 
   // One point at speed: acquired, reduced with the run's own settings, stored, reported.
@@ -261,12 +342,13 @@ class MeasurementRun {
     m.height_m = prediction_.wall_height;
     m.gap_over_d = plan.gap_over_d;
     m.pitch_rad = configuration_->second;  // the configuration this point is taken in
-    m.seconds_since_zero = std::max(
-        0.0, std::chrono::duration<double>(a->point.started - zero_->point.started).count());
+    db::PointRecord rec = point_record(a->point, db::PointKind::Measurement);
+    // From the stored times, as reprocessing reads them.
+    const double since_zero = db::seconds_between(zero_utc_, rec.acquired_utc);
+    m.seconds_since_zero = std::isfinite(since_zero) ? std::max(0.0, since_zero) : 0.0;
     const calibration::PointInput in = point_input(basis_, m, rig.water_density);
     const calibration::ReducedPoint reduced = calibration::reduce_point(in);
 
-    db::PointRecord rec = point_record(a->point, db::PointKind::Measurement);
     const bool clipped = rec.quality == db::PointQuality::Clipped || zero_clipped_;
     rec.speed_mps = speed;
     rec.rpm = m.rpm;
@@ -280,7 +362,7 @@ class MeasurementRun {
     red.calibration_id = calibration_id_;
     red.fit_ids = fit_ids_;
     red.zero_point_id = zero_id_;
-    store_point(std::move(rec), red);
+    taken_.push_back({store_point(std::move(rec), red), m, in.rho, clipped});
     ++points_;
     report(i, plan, speed, red, clipped);
     clips_.add(a->point);
@@ -338,8 +420,23 @@ class MeasurementRun {
     out.complete = complete;
     out.summary = "run " + std::to_string(run_id_) + (complete ? " complete: " : " stopped: ") +
                   std::to_string(points_) + " of " + std::to_string(script_.points.size()) +
-                  " points stored" + (why.empty() ? "" : " (" + why + ")");
+                  " points stored" + (why.empty() ? "" : " (" + why + ")") + drift_summary();
     return out;
+  }
+
+  // What the closing zero readings found, for the run's last line.
+  std::string drift_summary() const {
+    std::string text;
+    if (closed_positions_ > 0)
+      text = "; zero drift measured at " + std::to_string(closed_positions_) + " position" +
+             (closed_positions_ == 1 ? "" : "s") + " and corrected" +
+             (warned_positions_ ? ", " + std::to_string(warned_positions_) + " warned of" : "");
+    if (unclosed_points_ > 0)
+      text += "; " + std::to_string(unclosed_points_) + " point" +
+              (unclosed_points_ == 1 ? "" : "s") +
+              " without a closing zero reading (the run stopped before it): their drift is not "
+              "measured, only bounded by the rig's zero_drift_v_per_s";
+    return text;
   }
 
   SessionContext& ctx_;
@@ -355,8 +452,19 @@ class MeasurementRun {
 
   std::optional<std::pair<double, double>> configuration_;  // gap/D, pitch (rad)
   PredictedLoads prediction_;
-  std::optional<Acquired> zero_;
+  std::optional<Acquired> zero_;  // the position's opening zero reading, until it is closed
   db::Id zero_id_ = 0;  // the stored zero reading every reduction until the next one subtracts
+  std::string zero_utc_;  // its stored time
+  // The points taken since the opening zero reading, to reduce again once it is closed.
+  struct Taken {
+    db::Id point_id;
+    PointMeasurement m;
+    double rho;
+    bool clipped;
+  };
+  std::vector<Taken> taken_;
+  int closed_positions_ = 0, warned_positions_ = 0;
+  int unclosed_points_ = 0;  // points whose position got no closing zero reading
   double h0_ = 0.0;  // the manometer at rest, in its own unit
   int sequence_ = 0;
   int points_ = 0;

@@ -39,6 +39,14 @@ calibration::PointInput point_input(const ReductionBasis& basis, const PointMeas
   in.pitch = m.pitch_rad;
   in.type_b = s.uncertainty;
   in.seconds_since_zero = m.seconds_since_zero;
+  if (m.closing_zero) {
+    const calibration::ZeroLine line = calibration::zero_between(
+        {m.zero.mean, m.zero.sem}, {m.closing_zero->mean, m.closing_zero->sem},
+        m.seconds_since_zero, m.closing_seconds, s.uncertainty.zero_drift_v_per_s);
+    in.zero_volts = line.volts;
+    in.zero_sem = line.sem;
+    in.zero_departure_bound = line.departure_bound;
+  }
   return in;
 }
 

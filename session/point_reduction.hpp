@@ -38,6 +38,10 @@ struct PointMeasurement {
   double rpm = 0.0;  // > 0 when the speed came from the tunnel's RPM line
   double height_m = 0.0, gap_over_d = 0.0, pitch_rad = 0.0;
   double seconds_since_zero = 0.0;  // from the zero reading to this point (its drift)
+  // The zero reading that closed this point's zero, and the seconds from the opening reading to
+  // it: the zero subtracted is then the line between the two (calibration::zero_between).
+  std::optional<CellReading> closing_zero;
+  double closing_seconds = 0.0;
 };
 
 // The speed's standard uncertainty as the run defines it: through the RPM line for an RPM

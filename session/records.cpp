@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "db/utc_time.hpp"
 
 namespace tl::session {
 
@@ -51,6 +52,8 @@ db::PointRecord point_record(const daq::Point& p, db::PointKind kind) {
   }
   r.quality = p.out_of_range() > 0 ? db::PointQuality::Clipped : db::PointQuality::Ok;
   r.raw = raw_scans(p);
+  // The first scan's time, not the commit's: the zero drift is interpolated in it.
+  if (p.started != std::chrono::system_clock::time_point{}) r.acquired_utc = db::utc_iso8601(p.started);
   for (const auto& note : p.notes) r.notes += (r.notes.empty() ? "" : "; ") + note;
   if (p.out_of_range() > 0)
     r.notes += (r.notes.empty() ? "" : "; ") + std::to_string(p.out_of_range()) +

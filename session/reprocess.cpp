@@ -130,6 +130,16 @@ Reprocessing reprocess_run(db::Store& store, db::Id run_id, db::Id calibration_i
     // The stored times of the two points; a text that is not a time leaves the drift out.
     const double since_zero = db::seconds_between(rp.zero->acquired_utc, p.acquired_utc);
     m.seconds_since_zero = std::isfinite(since_zero) ? std::max(0.0, since_zero) : 0.0;
+    // The zero reading that closed this point's position, as the recorder used it: the zero is
+    // then the line in time between the two (a clipped one, or a run stopped before it, not).
+    if (rp.closing_zero && rp.closing_zero->quality == db::PointQuality::Ok &&
+        rp.zero->quality == db::PointQuality::Ok) {
+      const double span = db::seconds_between(rp.zero->acquired_utc, rp.closing_zero->acquired_utc);
+      if (std::isfinite(span) && span > 0) {
+        m.closing_zero = cells_of(*rp.closing_zero);
+        m.closing_seconds = span;
+      }
+    }
     // The water's density as the run recorded it; an old run without it keeps the density the
     // point was reduced with before.
     double rho = rig_defaults::kWaterDensity;

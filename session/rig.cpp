@@ -103,6 +103,11 @@ RigConfig parse_rig(TomlTable t) {
   if (!(rig.speed_sigma >= 0 && rig.speed_sigma < 1))
     t.fail("speed_sigma_relative", "expected a fraction between 0 and 1");
 
+  rig.zero_drift_warning = t.get_or("zero_drift_warning", rig.zero_drift_warning);
+  if (!(rig.zero_drift_warning > 0 && rig.zero_drift_warning < 1))
+    t.fail("zero_drift_warning",
+           "expected a fraction between 0 and 1 of a load cell's largest signal (0.01 is 1 %)");
+
   if (auto tc = t.table("tunnel")) {
     // U = k·RPM + U0, k and U0 in the rig's speed unit.
     TunnelSpeedCalibration cal;

@@ -39,6 +39,9 @@ struct RigConfig {
   double speed_sigma = 0.01;  // relative standard uncertainty of a speed given directly
   double rpm_sigma = 2.0;     // standard uncertainty of an RPM reading
   SpeedUnit speed_unit;       // how speeds are written in scripts and shown
+  // `zero_drift_warning`: the fraction of a load cell's largest signal beyond which the drift a
+  // closing zero reading measures is warned of (session/zero_drift.hpp).
+  double zero_drift_warning = rig_defaults::kZeroDriftWarning;
   // [rig.uncertainty]: the Type B standard uncertainties of the budget (docs/uncertainty.md).
   calibration::TypeBUncertainties uncertainty = default_uncertainty();
 

@@ -69,7 +69,7 @@ TakenReadings taken_readings(const ResumedSession& session, db::PointKind kind,
   for (const auto& p : session.points) {
     out.last_sequence = p.sequence;
     if (p.quality == db::PointQuality::Clipped) continue;
-    if (p.kind == db::PointKind::Zero) out.zero = p;
+    if (p.kind == db::PointKind::Zero && !p.closes_zero_id) out.zero = p;  // not a closing one
     if (p.kind == kind && out.zero && out.readings.size() < planned) out.readings.push_back(p);
   }
   return out;

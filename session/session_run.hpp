@@ -34,9 +34,10 @@ struct ResumedSession {
 };
 std::optional<ResumedSession> resume_session(db::Store& store, const SessionPlan& plan);
 
-// What a continued session already has: the last sequence number, the zero reading in force
-// and each reading of `kind` taken after a zero, at most `planned` of them. A clipped point is
-// skipped: the session stopped there, and it is taken again.
+// What a continued session already has: the last sequence number, the (opening) zero reading in
+// force and each reading of `kind` taken after a zero, at most `planned` of them. A clipped point
+// is skipped: the session stopped there, and it is taken again. A closing zero reading of an
+// earlier attempt is not the zero in force: the session takes its own at its end.
 struct TakenReadings {
   int last_sequence = 0;
   std::optional<db::PointRecord> zero;

@@ -13,6 +13,8 @@
 #include "session/records.hpp"
 #include "session/session_context.hpp"
 #include "session/session_run.hpp"
+#include "session/zero_drift.hpp"
+#include "db/utc_time.hpp"
 
 namespace tl::session {
 namespace {
@@ -67,6 +69,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
   plan.calibration_id = cal_id;
 
   std::vector<double> speeds, errors, shaft_forces;
+  std::vector<db::PointRecord> readings;  // the speeds' readings (means and times), in order
   std::optional<db::PointRecord> zero;
   int sequence = 0;
   // The shaft-pressure force on the balance's z axis at a tare point, and the Z-force error:
@@ -92,6 +95,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
       errors.push_back(z_error(p));
       shaft_forces.push_back(z_shaft(p));
     }
+    readings = taken.readings;
     ctx.observer.say("continuing tare session " + std::to_string(run_id) + ": " +
                      std::to_string(speeds.size()) + " of " +
                      std::to_string(script.speeds.size()) + " speeds already taken");
@@ -129,7 +133,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
     rec.run_id = run_id;
     rec.sequence = ++sequence;
     rec.manometer_h_m = rec.manometer_h0_m = h0 * unit_m;
-    store.add_point(rec);
+    rec.id = store.add_point(rec);
     clipped_last = rec.quality == db::PointQuality::Clipped;
     if (clipped_last) return stopped();  // a biased zero: not used
     zero = rec;
@@ -155,6 +159,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
     speeds.push_back(U);
     errors.push_back(z_error(rec));
     shaft_forces.push_back(z_shaft(rec));
+    readings.push_back(rec);
     PointReport r;
     r.index = static_cast<int>(i + 1);
     r.total = static_cast<int>(script.speeds.size());
@@ -163,11 +168,54 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
     r.label = "Z-force error " + format_fixed(errors.back(), 3) + " N";
     if (ctx.observer.point_done) ctx.observer.point_done(r);
   }
-  ctx.tunnel->set_flow(0.0, false);
+  // The closing zero reading, the tunnel stopped again as for the opening one: the fit waits for
+  // it (a tare stopped here is continued by the next `record`, which takes it).
+  if (!ctx.tunnel->set_flow(0.0, false)) return stopped();
+  const auto h_closing = ctx.tunnel->manometer(std::nullopt);
+  if (!h_closing) return stopped();
+  const auto closing_point = ctx.acquire("closing zero reading");
+  if (!closing_point) return stopped();
+  db::PointRecord closing = point_record(closing_point->point, db::PointKind::Zero);
+  closing.run_id = run_id;
+  closing.sequence = ++sequence;
+  closing.manometer_h_m = closing.manometer_h0_m = *h_closing * unit_m;
+  closing.closes_zero_id = zero->id;
+  closing.id = store.add_point(closing);
+
   // The zero's standard errors, σ/√n_eff from its raw scans as reprocessing computes them (a
   // continued session read its points without their scans: the zero is read again).
   const db::PointRecord zero_scans = zero->raw.counts.empty() ? *store.point(zero->id, true) : *zero;
   const Load6 zero_sem(db::channel_statistics(zero_scans.raw).sem_v.data());
+  const Load6 closing_sem(db::channel_statistics(closing.raw).sem_v.data());
+
+  // The drift the closing reading measures, and each speed's Z-force error again with the zero
+  // the line in time between the two readings (GUM 3.2.4: a measured drift is corrected). A
+  // clipped closing reading is biased: it is stored, said, and not used.
+  const double span = db::seconds_between(zero->acquired_utc, closing.acquired_utc);
+  std::vector<Load6> cells;
+  for (const auto& p : readings) cells.push_back(stored_cells(p));
+  const ZeroDrift drift = zero_drift({stored_cells(*zero), zero_sem},
+                                     {stored_cells(closing), closing_sem},
+                                     std::isfinite(span) ? span : 0.0, cells, &balance.C,
+                                     rig.zero_drift_warning);
+  ctx.observer.say("tare: " + drift_text(drift));
+  if (drift.any_warned()) ctx.observer.say(drift_warning(drift));
+  const bool corrected = closing.quality == db::PointQuality::Ok && span > 0;
+  if (!corrected)
+    ctx.observer.say("the closing zero reading " +
+                     std::string(closing.quality == db::PointQuality::Ok
+                                     ? "was not taken after the opening one"
+                                     : "clipped (a load cell out of range)") +
+                     ": the drift is not corrected");
+  const std::vector<double> uncorrected_errors = errors;
+  if (corrected)
+    for (std::size_t i = 0; i < readings.size(); ++i) {
+      const double t = db::seconds_between(zero->acquired_utc, readings[i].acquired_utc);
+      const calibration::ZeroLine line = calibration::zero_between(
+          {stored_cells(*zero), zero_sem}, {stored_cells(closing), closing_sem},
+          std::isfinite(t) ? t : 0.0, span, rig.uncertainty.zero_drift_v_per_s);
+      errors[i] = (balance.C * (stored_cells(readings[i]) - line.volts))(2) - shaft_forces[i];
+    }
   try {
     check_shaft_sense(ctx.header, speeds, errors, shaft_forces, zero_sem, balance);
   } catch (const std::exception& e) {
@@ -200,6 +248,16 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
                 " stored: y = " + format_fixed(fit.a, 5) + " U² " + format_term(fit.b, 5) + " U " +
                 format_term(fit.c, 4) + " N (U in m/s), rms residual " +
                 format_fixed(fit.residual_rms, 4) + " N";
+  if (corrected && drift.any_warned()) {
+    // What the drift would have made of the fit: the case a good rms residual hides.
+    const calibration::DeflectionFit raw = calibration::fit_window_deflection(speeds, uncorrected_errors);
+    out.summary += "; the zero drift is corrected (without it: y = " + format_fixed(raw.a, 5) +
+                   " U² " + format_term(raw.b, 5) + " U " + format_term(raw.c, 4) +
+                   " N, rms residual " + format_fixed(raw.residual_rms, 4) + " N)";
+  } else if (corrected) {
+    out.summary += "; the zero drift the closing zero reading measured is corrected (below the "
+                   "warning)";
+  }
   return out;
 }
 
