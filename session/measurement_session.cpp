@@ -412,6 +412,10 @@ class MeasurementRun {
   }
 
   Outcome finish(bool complete, const std::string& why) {
+    if (zero_) {  // stopped in a position that was never closed
+      unclosed_points_ += static_cast<int>(taken_.size());
+      zero_.reset();
+    }
     ctx_.bench.store.finish_run(run_id_,
                                 complete ? db::RunStatus::Complete : db::RunStatus::Aborted, why);
     Outcome out;

@@ -76,5 +76,45 @@ TEST(WindowDeflection, RefusesFewerThanThreeDistinctSpeeds) {
   EXPECT_THROW(fit_window_deflection({1, 2, NAN}, {1, 2, 3}), InputError);
 }
 
+// The zero line between an opening and a closing zero reading. The bound is checked against the
+// two extreme drifts a rate limit R allows through both readings, written out independently:
+// the highest, min(z0 + R t, z1 + R (T − t)), and the lowest, max(z0 − R t, z1 − R (T − t)).
+TEST(ZeroLine, IsTheStraightLineInTimeAndBoundsEveryDriftWithinTheRate) {
+  ZeroReading opening, closing;
+  opening.volts << 0.10, -0.20, 0.30, 0.0, 0.05, -0.05;
+  closing.volts = opening.volts + (Load6() << 2e-3, -1e-3, 0.0, 5e-4, -4e-3, 1e-5).finished();
+  opening.sem.setConstant(3e-4);
+  closing.sem.setConstant(4e-4);
+  const double T = 40.0, r = 5e-6;
+
+  const ZeroLine at_open = zero_between(opening, closing, 0.0, T, r);
+  const ZeroLine at_close = zero_between(opening, closing, T, T, r);
+  EXPECT_TRUE(at_open.volts.isApprox(opening.volts, 1e-15));
+  EXPECT_TRUE(at_close.volts.isApprox(closing.volts, 1e-15));
+  EXPECT_TRUE(at_open.sem.isApprox(opening.sem, 1e-15));
+  EXPECT_NEAR(at_open.departure_bound.maxCoeff(), 0.0, 1e-18);  // the zero is known there
+  EXPECT_NEAR(at_close.departure_bound.maxCoeff(), 0.0, 1e-18);
+
+  for (double t : {3.0, 10.0, 20.0, 31.0}) {
+    const ZeroLine line = zero_between(opening, closing, t, T, r);
+    // Half-way the line is the mean of the two, with half the root sum square of their errors.
+    for (int k = 0; k < 6; ++k) {
+      const double z0 = opening.volts(k), z1 = closing.volts(k);
+      const double s = (z1 - z0) / T;
+      EXPECT_NEAR(line.volts(k), z0 + s * t, 1e-15);
+      EXPECT_NEAR(line.sem(k), std::hypot((1 - t / T) * 3e-4, t / T * 4e-4), 1e-18);
+      const double R = r + std::abs(s);
+      const double highest = std::min(z0 + R * t, z1 + R * (T - t));
+      const double lowest = std::max(z0 - R * t, z1 - R * (T - t));
+      const double bound = std::max(highest - line.volts(k), line.volts(k) - lowest);
+      EXPECT_NEAR(line.departure_bound(k), bound, 1e-15) << "channel " << k << " at " << t << " s";
+    }
+  }
+  // A still zero: the rig's bound, r·t from the nearer reading (half-way r·T/2).
+  const ZeroLine still = zero_between(opening, opening, T / 2, T, r);
+  EXPECT_NEAR(still.departure_bound(0), r * T / 2, 1e-18);
+  EXPECT_THROW(zero_between(opening, closing, 1.0, 0.0, r), InputError);  // closing not after
+}
+
 }  // namespace
 }  // namespace tl::calibration

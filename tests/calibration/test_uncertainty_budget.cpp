@@ -1,6 +1,7 @@
 // The uncertainty budget against a 20 000-draw Monte Carlo over every source it declares, each
 // drawn from its stated distribution and the point recomputed (C refitted from the perturbed
 // weights and arms); and the budget's own bookkeeping (shares, root sum).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -8,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "calibration/reduction.hpp"
@@ -86,6 +88,34 @@ TEST(UncertaintyBudget, EverySourceIsListedAndTheSharesAddUpToOne) {
 
 // Every declared source drawn from its distribution; the point recomputed; the spread of Cs and
 // Cm against the budget's combined u.
+// With a closing zero reading the drift is corrected: the zero_drift source is then the bound of
+// the drift's departure from the line, rectangular, in place of rate·Δt from the opening reading.
+TEST(UncertaintyBudget, AClosingZeroMakesTheDriftSourceTheDepartureFromTheLine) {
+  BudgetRig s;
+  auto drift_line = [](const ReducedPoint& p) {
+    for (const auto& line : p.budget.lines)
+      if (line.source == "zero_drift") return std::optional<BudgetLine>(line);
+    return std::optional<BudgetLine>();
+  };
+  const auto before = drift_line(reduce_point(s.in));
+  ASSERT_TRUE(before);
+  EXPECT_NEAR(before->u, 5e-6 * 120.0 / std::sqrt(3.0), 1e-15);  // rate·Δt/√3
+  EXPECT_THAT(before->what, ::testing::HasSubstr("rate·Δt"));
+
+  Load6 bound;
+  bound << 1e-4, 2e-4, 0.0, 5e-5, 3e-4, 1e-5;
+  s.in.zero_departure_bound = bound;
+  const ReducedPoint p = reduce_point(s.in);
+  const auto after = drift_line(p);
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->distribution, "rectangular");
+  EXPECT_NEAR(after->u, 3e-4 / std::sqrt(3.0), 1e-15);
+  EXPECT_THAT(after->what, ::testing::HasSubstr("closing zero"));
+  // Its contribution is C·(bound/√3) carried to Cs like any per-channel volts: zero bounds, none.
+  s.in.zero_departure_bound = Load6::Zero();
+  EXPECT_FALSE(drift_line(reduce_point(s.in)));
+}
+
 TEST(UncertaintyBudget, LinearPropagationMatchesA20000DrawMonteCarlo) {
   const BudgetRig s;
   const ReducedPoint nominal = reduce_point(s.in);
