@@ -1,6 +1,9 @@
 // Building the coefficient table from the store and writing it as CSV, its sidecar, or JSON.
 #include "session/export_table.hpp"
 
+#include "common/rig_defaults.hpp"
+#include "session/zero_drift.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -59,6 +62,19 @@ ExportTable export_table(const std::filesystem::path& notebook, std::optional<db
     if (panels) source.panels = std::to_string(nt) + "x" + std::to_string(nx);
     const auto snapshot = store.run_snapshot(run.id);
     if (!snapshot) continue;
+    std::vector<db::PointRecord> stored;
+    for (const auto& rp : snapshot->points) stored.push_back(rp.point);
+    for (const ZeroPair& pair : zero_pairs(stored)) {
+      ExportZeroDrift z;
+      z.zero_reading = pair.opening.number;
+      if (auto d = stored_drift(pair, nullptr, rig_defaults::kZeroDriftWarning)) {
+        z.closing_zero_reading = pair.closing->number;
+        z.seconds = d->seconds;
+        z.drift_v = d->volts;
+        z.signal_v = d->signal_volts;
+      }
+      source.zero_drift.push_back(z);
+    }
     bool any = false;
     for (const auto& rp : snapshot->points) {
       if (rp.point.kind != db::PointKind::Measurement || !rp.reduction) continue;
@@ -227,7 +243,21 @@ nlohmann::json sidecar(const ExportTable& table, const SpeedUnit& unit) {
     for (const auto& [id, name] : list) a.push_back({{"id", id}, {what, name}});
     return a;
   };
-  for (const auto& r : table.runs)
+  auto six = [](const Load6& v) { return std::vector<double>(v.data(), v.data() + 6); };
+  for (const auto& r : table.runs) {
+    nlohmann::json zeros = nlohmann::json::array();
+    for (const auto& z : r.zero_drift) {
+      nlohmann::json e = {{"zero_reading", z.zero_reading}};
+      if (z.closing_zero_reading) {
+        e["closing_zero_reading"] = *z.closing_zero_reading;
+        e["seconds"] = z.seconds;
+        e["drift_v"] = six(z.drift_v);
+        e["largest_signal_v"] = six(z.signal_v);
+      } else {
+        e["closing_zero_reading"] = nullptr;  // stopped before it: the drift is not measured
+      }
+      zeros.push_back(e);
+    }
     runs.push_back({{"run", r.run},
                     {"status", r.status},
                     {"started_utc", r.started_utc},
@@ -236,7 +266,9 @@ nlohmann::json sidecar(const ExportTable& table, const SpeedUnit& unit) {
                     {"vehicle_sha256", r.vehicle_sha256},
                     {"prediction_panels", r.panels},
                     {"calibrations", pairs(r.calibrations, "name")},
-                    {"correction_fits", pairs(r.fits, "kind")}});
+                    {"correction_fits", pairs(r.fits, "kind")},
+                    {"zero_drift", zeros}});
+  }
   j["provenance"] = {{"database", table.database},
                      {"program", std::string("tunnellab ") + kVersion},
                      {"exported_utc", db::utc_now_iso8601()},

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/load.hpp"
 #include "session/rig.hpp"
 #include "db/records.hpp"
 
@@ -37,8 +38,18 @@ struct ExportRow {
 };
 
 // Where a run's numbers come from: what a reviewer needs to trace them back.
+// A zero reading of a run and the drift its closing reading measured (none when the run stopped
+// before it, or was recorded before there were any).
+struct ExportZeroDrift {
+  int zero_reading = 0;  // its number among the run's zero readings
+  std::optional<int> closing_zero_reading;
+  double seconds = 0.0;
+  Load6 drift_v = Load6::Zero(), signal_v = Load6::Zero();  // per load cell
+};
+
 struct ExportRunSource {
   db::Id run = 0;
+  std::vector<ExportZeroDrift> zero_drift;
   std::string status, started_utc, finished_utc;
   std::string vehicle, vehicle_sha256;
   std::string panels;

@@ -80,8 +80,10 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
     return calibration::to_dynamometer_axes(
         calibration::shaft_pressure_load(dp, rig.shaft_radius), frame)(2);
   };
-  auto z_error = [&](const db::PointRecord& p) {
-    const Load6 dyn = balance.C * (stored_cells(p) - stored_cells(*zero));
+  // With the zero in force at the point: the opening reading, or the line between it and the
+  // closing one.
+  auto z_error = [&](const db::PointRecord& p, const Load6& zero_volts) {
+    const Load6 dyn = balance.C * (stored_cells(p) - zero_volts);
     return dyn(2) - z_shaft(p);
   };
   db::Id run_id = 0;
@@ -92,7 +94,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
     zero = std::move(taken.zero);
     for (const auto& p : taken.readings) {
       speeds.push_back(p.speed_mps);
-      errors.push_back(z_error(p));
+      errors.push_back(z_error(p, stored_cells(*zero)));
       shaft_forces.push_back(z_shaft(p));
     }
     readings = taken.readings;
@@ -157,7 +159,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
     clipped_last = rec.quality == db::PointQuality::Clipped;
     if (clipped_last) return stopped();
     speeds.push_back(U);
-    errors.push_back(z_error(rec));
+    errors.push_back(z_error(rec, stored_cells(*zero)));
     shaft_forces.push_back(z_shaft(rec));
     readings.push_back(rec);
     PointReport r;
@@ -214,7 +216,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
       const calibration::ZeroLine line = calibration::zero_between(
           {stored_cells(*zero), zero_sem}, {stored_cells(closing), closing_sem},
           std::isfinite(t) ? t : 0.0, span, rig.uncertainty.zero_drift_v_per_s);
-      errors[i] = (balance.C * (stored_cells(readings[i]) - line.volts))(2) - shaft_forces[i];
+      errors[i] = z_error(readings[i], line.volts);
     }
   try {
     check_shaft_sense(ctx.header, speeds, errors, shaft_forces, zero_sem, balance);
@@ -244,16 +246,16 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
                    "window-deflection fit " + std::to_string(out.id) + " from its speeds");
   out.complete = true;
   out.points = static_cast<int>(speeds.size());
-  out.summary = "window-deflection fit " + std::to_string(out.id) +
-                " stored: y = " + format_fixed(fit.a, 5) + " U² " + format_term(fit.b, 5) + " U " +
-                format_term(fit.c, 4) + " N (U in m/s), rms residual " +
-                format_fixed(fit.residual_rms, 4) + " N";
+  auto fit_text = [](const calibration::DeflectionFit& f) {
+    return "y = " + format_fixed(f.a, 5) + " U² " + format_term(f.b, 5) + " U " +
+           format_term(f.c, 4) + " N (U in m/s), rms residual " + format_fixed(f.residual_rms, 4) +
+           " N";
+  };
+  out.summary = "window-deflection fit " + std::to_string(out.id) + " stored: " + fit_text(fit);
   if (corrected && drift.any_warned()) {
     // What the drift would have made of the fit: the case a good rms residual hides.
-    const calibration::DeflectionFit raw = calibration::fit_window_deflection(speeds, uncorrected_errors);
-    out.summary += "; the zero drift is corrected (without it: y = " + format_fixed(raw.a, 5) +
-                   " U² " + format_term(raw.b, 5) + " U " + format_term(raw.c, 4) +
-                   " N, rms residual " + format_fixed(raw.residual_rms, 4) + " N)";
+    out.summary += "; the zero drift is corrected (without it: " +
+                   fit_text(calibration::fit_window_deflection(speeds, uncorrected_errors)) + ")";
   } else if (corrected) {
     out.summary += "; the zero drift the closing zero reading measured is corrected (below the "
                    "warning)";

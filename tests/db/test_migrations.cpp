@@ -166,7 +166,13 @@ TEST(Migrations, Version1DatabaseWithDataMigratesToCurrentIntact) {
                 .execAndGet("SELECT group_concat(version) FROM "
                             "(SELECT version FROM schema_history ORDER BY 1)")
                 .getString(),
-            "1,2,3,4,5,6,7");
+            "1,2,3,4,5,6,7,8");
+  // Schema 8: no point stored before closes a zero reading (none was taken).
+  EXPECT_EQ(store.database()
+                .sql()
+                .execAndGet("SELECT count(*) FROM points WHERE closes_zero_id IS NOT NULL")
+                .getInt(),
+            0);
   const auto report = store.database().check();
   EXPECT_EQ(report.integrity, "ok");
   EXPECT_TRUE(report.foreign_key_problems.empty());

@@ -141,7 +141,7 @@ done
 gone "Session script" || fail "the session-script dialog did not take the typed path"
 said "device: mock is in use by the session script"
 said "complete: 4 of 4 points stored" 120
-said "device: The session took 8 readings on mock (zero readings included)"
+said "device: The session took 12 readings on mock (zero readings included)"  # 4 points, each position opened and closed by a zero reading
 sleep 0.5   # the run view redraws from the stored run on the event loop's next turn
 shot "$main" 07-run-shown
 

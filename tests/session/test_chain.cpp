@@ -79,7 +79,13 @@ TEST_F(Chain, ReducedCoefficientsEqualTheInjectedPredictionPlusTheViscousTerm) {
     EXPECT_LT(zero->sequence, point->sequence);
     EXPECT_EQ(zero->gap_over_d, point->gap_over_d);
     EXPECT_EQ(zero->pitch_rad, point->pitch_rad);
-    EXPECT_DOUBLE_EQ(rows[i].cs, reports[i].cs);
+    // The line printed as the point was taken is its first reduction; the export's is the one
+    // stored once its position's closing zero reading corrected the drift.
+    const auto reductions = store.reductions(rows[i].point_id);
+    ASSERT_EQ(reductions.size(), 2u);
+    EXPECT_DOUBLE_EQ(reductions.front().cs, reports[i].cs);
+    EXPECT_DOUBLE_EQ(rows[i].cs, reductions.back().cs);
+    EXPECT_TRUE(reductions.back().is_current);
     ASSERT_TRUE(rows[i].cs_pred);
     EXPECT_DOUBLE_EQ(*rows[i].cs_pred, *reports[i].cs_pred);
   }

@@ -77,13 +77,15 @@ TEST_F(Reprocess, ARunRecordedWithAStaleCalibrationComesRightWithTheNewOne) {
     // (Chain.ReducedCoefficientsEqualTheInjectedPredictionPlusTheViscousTerm).
     EXPECT_NEAR(row.cs, want.cs, 3 * row.u_cs);
     EXPECT_NEAR(row.cm, want.cm, 3 * row.u_cm);
-    // The stale reduction is kept beside the new one, no longer current.
+    // The stale reductions (as taken, and drift-corrected once the position was closed) are
+    // kept beside the new one, no longer current.
     const auto all = store.reductions(row.point_id);
-    ASSERT_EQ(all.size(), 2u);
+    ASSERT_EQ(all.size(), 3u);
     EXPECT_FALSE(all[0].is_current);
-    EXPECT_EQ(all[0].calibration_id, std::optional<db::Id>(stale.id));
-    EXPECT_DOUBLE_EQ(all[0].cs, before[i].cs);
-    EXPECT_TRUE(all[1].is_current);
+    EXPECT_FALSE(all[1].is_current);
+    EXPECT_EQ(all[1].calibration_id, std::optional<db::Id>(stale.id));
+    EXPECT_DOUBLE_EQ(all[1].cs, before[i].cs);
+    EXPECT_TRUE(all[2].is_current);
   }
 }
 
@@ -162,5 +164,5 @@ TEST_F(Reprocess, NamesWhatIsMissingAndStoresNothing) {
   }
   const auto points = session::export_rows(store.database().path(), r.id);
   ASSERT_EQ(points.size(), 1u);
-  EXPECT_EQ(store.reductions(points[0].point_id).size(), 1u);
+  EXPECT_EQ(store.reductions(points[0].point_id).size(), 2u);  // the recorder's two only
 }

@@ -6,11 +6,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "common/read_file.hpp"
 #include "db/utc_time.hpp"
+#include "session/export_table.hpp"
 #include "session/records.hpp"
 #include "session/zero_drift.hpp"
 #include "tests/session/session_fixtures.hpp"
@@ -180,6 +183,19 @@ TEST_F(ZeroDriftSession, ARunsPositionsAreClosedAndTheirPointsCorrected) {
     ++compared;
   }
   EXPECT_EQ(compared, 4);
+
+  // The export's sidecar carries each position's drift: the mock's 5e-3 V/s over the seconds
+  // between its two readings, within 1 mV (about seven standard errors of the difference).
+  std::ostringstream meta;
+  session::write_csv_sidecar(session::export_table(store.database().path(), drifted.id),
+                             session::SpeedUnit{}, meta);
+  const auto zeros = nlohmann::json::parse(meta.str())["provenance"]["runs"][0]["zero_drift"];
+  ASSERT_EQ(zeros.size(), 2u);
+  for (const auto& z : zeros) {
+    ASSERT_FALSE(z["closing_zero_reading"].is_null());
+    for (int k = 0; k < 6; ++k)
+      EXPECT_NEAR(z["drift_v"][k].get<double>(), 5e-3 * z["seconds"].get<double>(), 1e-3);
+  }
 }
 
 TEST_F(ZeroDriftSession, ARunStoppedBeforeItsClosingZeroHasNoneAndSaysSo) {
@@ -204,6 +220,12 @@ TEST_F(ZeroDriftSession, ARunStoppedBeforeItsClosingZeroHasNoneAndSaysSo) {
   const auto lines = session::drift_lines(points, nullptr);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_THAT(lines[0], HasSubstr("zero reading 1 has no closing zero reading"));
+  std::ostringstream meta;
+  session::write_csv_sidecar(session::export_table(store.database().path(), out.id),
+                             session::SpeedUnit{}, meta);
+  EXPECT_TRUE(nlohmann::json::parse(meta.str())["provenance"]["runs"][0]["zero_drift"][0]
+                  ["closing_zero_reading"]
+                      .is_null());
   // Its point keeps the bound of the drift from the opening reading alone: rate·Δt/√3.
   const auto reduced = store.reduced_points(out.id);
   const auto& point = reduced.at(1);
