@@ -1,6 +1,9 @@
 // A measurement run: the vehicle, the calibration and the fits resolved before anything is
 // stored; for each configuration a prediction (computed once and kept in the store) and a zero
-// reading; each point acquired, reduced and stored in its own transaction; then the curves.
+// reading; each point acquired, reduced and stored in its own transaction; a closing zero
+// reading before the model moves on, and the position's points reduced again with the drift
+// corrected; then the curves. Over 400 lines: the steps of one run share its state (the
+// position, its zero readings and points), which MeasurementRun keeps in one place.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
