@@ -9,6 +9,7 @@
 #include "app/command.hpp"
 #include "app/help_text.hpp"
 #include "app/stop_on_signal.hpp"
+#include "app/unit_options.hpp"
 #include "common/error.hpp"
 #include "common/load.hpp"
 #include "common/number_format.hpp"
@@ -26,7 +27,8 @@ struct AcquireArgs {
   bool json = false;
   bool raw = false;
   std::uint64_t seed = 1;
-  double speed_mps = 0.0;
+  double speed = 0.0;  // in the command's speed unit
+  tl::app::UnitArgs units;
   bool realtime = false;
   std::vector<double> load;
   std::string calibration;
@@ -76,10 +78,26 @@ void print_json(const tl::daq::Point& p, const tl::daq::DeviceInfo& info, bool r
   std::cout << j.dump(2) << '\n';
 }
 
-void print_table(const tl::daq::Point& p, const tl::daq::DeviceInfo& info) {
+// What the mock was told, in the command's units: a person sees which units were read.
+std::string mock_state_text(const AcquireArgs& a, const tl::units::LabUnits& lab) {
+  std::string text = "mock tunnel: U " + tl::format_in(lab.speed.in_si(a.speed), lab.speed);
+  if (!a.load.empty()) {
+    text.append("; true load");
+    for (std::size_t i = 0; i < 6; ++i) {
+      const tl::units::Unit& u = lab.load_component(static_cast<int>(i));
+      text.append(" ").append(tl::kLoadNames[i]).append(" ").append(
+          tl::format_in(u.in_si(a.load[i]), u));
+    }
+  }
+  return text;
+}
+
+void print_table(const tl::daq::Point& p, const tl::daq::DeviceInfo& info,
+                 const std::string& mock_state) {
   std::printf("%s (%s, %s): %zu scans at %g Hz, %s, volts by %s\n", p.device.c_str(),
               info.driver.c_str(), info.board.c_str(), p.scans, p.rate_hz,
               p.hardware_timed ? "board-timed" : "software-timed", p.converter.c_str());
+  if (!mock_state.empty()) std::printf("%s\n", mock_state.c_str());
   std::printf("%7s %12s %12s %12s %12s %13s\n", "channel", "mean V", "std V", "min V", "max V",
               "out of range");
   for (const auto& st : p.stats)
@@ -122,11 +140,11 @@ tl::daq::Point acquire_point(tl::daq::Device& dev, const std::string& name, bool
 
 // CLI11 reads "nan" and "inf" as numbers; a mock point built on them would be all saturated
 // samples presented as a measurement.
-void check_mock_inputs(const AcquireArgs& a) {
-  if (!std::isfinite(a.speed_mps) || a.speed_mps < 0.0)
+void check_mock_inputs(const AcquireArgs& a, const tl::units::LabUnits& lab) {
+  if (!std::isfinite(a.speed) || a.speed < 0.0)
     throw tl::InputError("", 0, "--speed",
-                         "expected a finite tunnel speed of 0 m/s (off) or more, got " +
-                             tl::short_number(a.speed_mps));
+                         "expected a finite tunnel speed of 0 " + lab.speed.name +
+                             " (off) or more, got " + tl::short_number(a.speed));
   for (std::size_t i = 0; i < a.load.size(); ++i)
     if (!std::isfinite(a.load[i]))
       throw tl::InputError("", 0, "--load",
@@ -135,21 +153,26 @@ void check_mock_inputs(const AcquireArgs& a) {
 }
 
 void run_acquire(const AcquireArgs& a) {
-  check_mock_inputs(a);
+  // --speed and --load in the command's units (an option, the rig file's, the defaults); SI on.
+  const tl::units::LabUnits lab = a.units.resolve();
+  check_mock_inputs(a, lab);
   tl::daq::DeviceOptions opts;
   opts.mock.seed = a.seed;
   opts.mock.realtime = a.realtime;
   if (!a.load.empty()) {
     tl::Load6 f;
-    for (int i = 0; i < 6; ++i) f[i] = a.load[static_cast<std::size_t>(i)];
+    for (int i = 0; i < 6; ++i)
+      f[i] = lab.load_component(i).in_si(a.load[static_cast<std::size_t>(i)]);
     opts.load = [f](const tl::daq::TunnelState&) { return f; };
   }
   opts.comedi_calibration = a.calibration;
   auto dev = tl::daq::make_device(a.device, opts);
+  std::string mock_state;
   if (auto* mock = dynamic_cast<tl::daq::MockTunnel*>(dev.get())) {
+    mock_state = mock_state_text(a, lab);
     tl::daq::TunnelState s;
-    s.running = a.speed_mps != 0.0;
-    s.speed_mps = a.speed_mps;
+    s.running = a.speed != 0.0;
+    s.speed_mps = lab.speed.in_si(a.speed);
     mock->set_state(s);
   }
   tl::daq::AcquisitionConfig cfg;
@@ -172,7 +195,7 @@ void run_acquire(const AcquireArgs& a) {
   if (a.json)
     print_json(p, info, a.raw);
   else
-    print_table(p, info);
+    print_table(p, info, mock_state);
 }
 
 void add_acquire_command(CLI::App& top) {
@@ -207,25 +230,34 @@ void add_acquire_command(CLI::App& top) {
   cmd->add_option("--seed", args->seed, "mock: random seed (same seed, same point)")
       ->type_name("N")
       ->capture_default_str();
-  cmd->add_option("--speed", args->speed_mps, "mock: tunnel speed in m/s (0: tunnel off)")
-      ->type_name("M/S")
+  cmd->add_option("--speed", args->speed,
+                  "mock: tunnel speed in the speed unit (ft/s unless --speed-unit or the rig "
+                  "file says otherwise; 0: tunnel off)")
+      ->type_name("SPEED")
       ->capture_default_str();
   cmd->add_flag("--realtime", args->realtime, "mock: take as long as a real board would");
   cmd->add_option("--load", args->load,
-                  "mock: the true load Fx,Fy,Fz,Mx,My,Mz in N and N·m at the balance")
+                  "mock: the true load Fx,Fy,Fz,Mx,My,Mz at the balance, forces in the force "
+                  "unit and moments in the moment unit (lbf and lbf·in unless told otherwise)")
       ->type_name("FX,FY,FZ,MX,MY,MZ")
       ->expected(6)
       ->delimiter(',');
+  using tl::units::Quantity;
+  tl::app::add_unit_options(*cmd, args->units,
+                            {Quantity::Speed, Quantity::Force, Quantity::Moment});
   cmd->add_option("--calibration", args->calibration,
                   "Comedi: calibration file of a soft-calibrated board (default: comedi's own)")
       ->type_name("FILE");
   using tl::app::Exit;
   tl::app::set_help(
       *cmd, {"Prints each channel's mean, scatter and extremes in volts, and warns of samples at "
-             "the end of the scale. The mock tunnel needs no hardware.",
+             "the end of the scale. The mock tunnel needs no hardware. " +
+                 tl::app::units_note(true),
              {{"tunnellab acquire", "one point of 500 scans from the mock tunnel, tunnel off"},
-              {"tunnellab acquire --speed 6.1 --json",
-               "the mock at 6.1 m/s (20 ft/s), as JSON"},
+              {"tunnellab acquire --speed 20 --json", "the mock at 20 ft/s (6.096 m/s), as JSON"},
+              {"tunnellab acquire --speed 6.1 --load 0,0,-40,0,2,0 --rig examples/rig.toml "
+               "--speed-unit m/s --force-unit N",
+               "the mock at 6.1 m/s with 40 N towards the wall and 2 N·m of pitch moment"},
               {"tunnellab acquire --device /dev/comedi0 --range 0 --samples 500 --rate 100",
                "one point from a Comedi board, on its first input range"}},
              {Exit::Ok, Exit::Failure, Exit::BadInput, Exit::Interrupted}});

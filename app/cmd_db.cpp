@@ -9,6 +9,7 @@
 
 #include "app/command.hpp"
 #include "app/help_text.hpp"
+#include "app/unit_options.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "db/database.hpp"
@@ -133,7 +134,7 @@ void runs(const std::string& file) {
     std::cout << "(points shown as reduced/measured: some measurement points have no reduction)\n";
 }
 
-void points(const std::string& file, long long run_id) {
+void points(const std::string& file, long long run_id, const tl::units::LabUnits& lab) {
   db::Reader reader(file);
   const auto snapshot = reader.run_snapshot(run_id);
   if (!snapshot)
@@ -156,17 +157,20 @@ void points(const std::string& file, long long run_id) {
   }
   std::cout << "run " << run.id << "  " << status_text(run) << "  started " << run.started_utc
             << "  " << counts << "\n";
-  std::cout << format("%5s  %-16s  %8s  %7s  %10s  %7s  %9s  %9s  %9s  %9s  %5s  %8s  %s\n",
-                      "point", "kind", "U [m/s]", "rpm", "height [m]", "pitch°", "gap/D", "Cs",
-                      "u(Cs)", "Cm", "cal", "sequence", "acquired (UTC)");
+  // Speeds and heights in the lab's units, named in the header; the notebook keeps SI.
+  const std::string speed_head = "U [" + lab.speed.name + "]";
+  const std::string height_head = "height [" + lab.length.name + "]";
+  std::cout << format("%5s  %-16s  %8s  %7s  %11s  %7s  %9s  %9s  %9s  %9s  %5s  %8s  %s\n",
+                      "point", "kind", speed_head.c_str(), "rpm", height_head.c_str(), "pitch°",
+                      "gap/D", "Cs", "u(Cs)", "Cm", "cal", "sequence", "acquired (UTC)");
   for (const auto& rp : snapshot->points) {
     const auto& p = rp.point;
     const auto& r = rp.reduction;
     const double nan = std::nan("");
     std::cout << format(
-        "%5d  %-16s  %8s  %7s  %10s  %7s  %9s  %9s  %9s  %9s  %5s  %8d  %s\n", p.number,
-        std::string(db::to_string(p.kind)).c_str(), number(p.speed_mps, 4).c_str(),
-        number(p.rpm, 0).c_str(), number(p.height_m, 4).c_str(),
+        "%5d  %-16s  %8s  %7s  %11s  %7s  %9s  %9s  %9s  %9s  %5s  %8d  %s\n", p.number,
+        std::string(db::to_string(p.kind)).c_str(), number(lab.speed.from_si(p.speed_mps), 4).c_str(),
+        number(p.rpm, 0).c_str(), number(lab.length.from_si(p.height_m), 4).c_str(),
         number(p.pitch_rad * 180 / std::numbers::pi, 2).c_str(),
         number(p.gap_over_d, 4).c_str(), number(r ? r->cs : nan, 5).c_str(),
         number(r ? r->u_cs : nan, 5).c_str(), number(r ? r->cm : nan, 5).c_str(),
@@ -199,7 +203,10 @@ void add_db_command(CLI::App& top) {
   points_cmd->add_option("--run", run_id, "the run (see 'tunnellab db runs')")
       ->type_name("ID")
       ->required();
-  points_cmd->callback([] { points(file, run_id); });
+  static tl::app::UnitArgs point_units;
+  tl::app::add_unit_options(*points_cmd, point_units,
+                            {tl::units::Quantity::Speed, tl::units::Quantity::Length});
+  points_cmd->callback([] { points(file, run_id, point_units.resolve()); });
 
   using tl::app::Exit;
   const std::vector<Exit> exits = {Exit::Ok, Exit::Failure, Exit::BadInput};
@@ -219,9 +226,13 @@ void add_db_command(CLI::App& top) {
                                 {{"tunnellab db runs --db lab.tldb",
                                   "each run's status (complete, aborted, open, recorder gone)"}},
                                 exits});
-  tl::app::set_help(*points_cmd, {"",
+  tl::app::set_help(*points_cmd, {"Speeds and heights are shown in the units their column "
+                                  "names. " + tl::app::units_note(true),
                                   {{"tunnellab db points --db lab.tldb --run 3",
-                                    "run 3's points with their reduced Cs and Cm"}},
+                                    "run 3's points with their reduced Cs and Cm"},
+                                   {"tunnellab db points --db lab.tldb --run 3 --rig "
+                                    "examples/rig.toml --speed-unit m/s",
+                                    "the same in the rig file's units, speeds in m/s"}},
                                   exits});
 }
 

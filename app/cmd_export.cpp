@@ -6,6 +6,7 @@
 
 #include "app/command.hpp"
 #include "app/help_text.hpp"
+#include "app/unit_options.hpp"
 #include "session/export_table.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -17,7 +18,7 @@ struct ExportOptions {
   std::string db;
   long long run = 0;
   std::string csv, json, budget;
-  std::string speed_unit = "ft/s";
+  tl::app::UnitArgs units;
 };
 
 // Whole or not at all, never over a device or a link (common/atomic_file.hpp).
@@ -59,7 +60,7 @@ void run_export(const ExportOptions& o) {
     throw InputError("", 0, "--budget", "is the same file as another output; give it its own name");
   if (!o.csv.empty() && o.csv == o.json)
     throw InputError("", 0, "--json", "is the same file as --csv; give each its own name");
-  const auto unit = session::speed_unit(o.speed_unit, "", 0, "--speed-unit");
+  const units::LabUnits unit = o.units.resolve();
   const auto table =
       session::export_table(o.db, o.run > 0 ? std::optional<db::Id>(o.run) : std::nullopt);
   if (table.rows.empty())
@@ -105,19 +106,20 @@ void add_export_command(CLI::App& top) {
                   "write each point's uncertainty budget here (CSV: one row per point and "
                   "source; u is a standard uncertainty, k = 1)")
       ->type_name("FILE");
-  cmd->add_option("--speed-unit", o->speed_unit, "ft/s (default), m/s, kn or in/s")
-      ->type_name("UNIT");
+  tl::app::add_unit_options(*cmd, o->units, {tl::units::Quantity::Speed});
   using tl::app::Exit;
   tl::app::set_help(
       *cmd, {"One row per measured point: its position, speed, the coefficients with u (the "
              "standard uncertainty, k = 1; the plots draw ±2u) and the prediction beside them "
-             "with its discretization error and mesh.",
+             "with its discretization error and mesh. The speed column's name carries its unit "
+             "(speed_ft_s), and NAME.meta.json states the units. " +
+                 tl::app::units_note(true),
              {{"tunnellab export --db lab.tldb --run 3 --csv run3.csv",
                "run 3's table as CSV: the gap sweep (the calibration is run 1, the tare run 2)"},
               {"tunnellab export --db lab.tldb --run 3 --budget budget3.csv",
                "each point's uncertainty budget: every source's share of u(Cs) and u(Cm)"},
-              {"tunnellab export --db lab.tldb --speed-unit m/s",
-               "every run, speeds in m/s, on standard output"}},
+              {"tunnellab export --db lab.tldb --rig examples/rig.toml --speed-unit m/s",
+               "every run in the rig file's units but speeds in m/s, on standard output"}},
              {Exit::Ok, Exit::Failure, Exit::BadInput}});
   cmd->callback([o] { run_export(*o); });
 }

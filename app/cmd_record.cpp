@@ -7,9 +7,9 @@
 #include "app/command.hpp"
 #include "app/help_text.hpp"
 #include "app/progress_bar.hpp"
+#include "app/unit_options.hpp"
 #include "calibration/report_text.hpp"
 #include "common/number_format.hpp"
-#include "session/speed_text.hpp"
 #include "session/rig.hpp"
 #include "session/script.hpp"
 #include "session/run_session.hpp"
@@ -23,15 +23,16 @@ struct RecordOptions {
   std::string device;
   long long seed = -1;
   bool quiet = false;
+  tl::app::UnitArgs units;
 };
 
-void print_point(const tl::session::PointReport& r, const tl::session::SpeedUnit& unit) {
+void print_point(const tl::session::PointReport& r, const tl::units::Unit& unit) {
   using tl::format_fixed;
   using tl::format_pm;
   std::string line = "[" + std::to_string(r.index) + "/" + std::to_string(r.total) + "] ";
   if (r.kind == "measurement") {
     line += "gap/D " + format_fixed(r.gap_over_d, 3) + "  pitch " + format_fixed(r.pitch_deg, 1) +
-            " deg  U " + tl::session::format_speed(r.speed_mps, unit);
+            " deg  U " + tl::format_in(r.speed_mps, unit);
     if (r.clipped)
       line += "  Cs " + format_fixed(r.cs, 4) + "  Cm " + format_fixed(r.cm, 4) +
               "  CLIPPED (load cell out of range: not valid data, no uncertainty)";
@@ -41,7 +42,7 @@ void print_point(const tl::session::PointReport& r, const tl::session::SpeedUnit
       line += "  (predicted Cs " + format_fixed(*r.cs_pred, 4) + ", Cm " +
               format_fixed(*r.cm_pred, 4) + ")";
   } else if (r.kind == "tare") {
-    line += "U " + tl::session::format_speed(r.speed_mps, unit) + "  " + r.label;
+    line += "U " + tl::format_in(r.speed_mps, unit) + "  " + r.label;
   } else {
     line += r.label;
   }
@@ -56,7 +57,7 @@ class Terminal {
 
   void started(const tl::session::SessionStart& s) {
     std::cout << "device: " << s.device << "\n";
-    speed_unit_ = s.header.rig.speed_unit;
+    speed_unit_ = s.header.rig.units.speed;
   }
 
   tl::session::Observer observer() {
@@ -108,7 +109,7 @@ class Terminal {
 
   bool quiet_;
   tl::app::ProgressBar bar_;
-  tl::session::SpeedUnit speed_unit_;
+  tl::units::Unit speed_unit_ = tl::units::LabUnits{}.speed;
   std::size_t point_index_ = 0;
 };
 
@@ -119,6 +120,7 @@ void run_record(const RecordOptions& o) {
   request.database = o.db;
   request.device = o.device;
   if (o.seed >= 0) request.seed = static_cast<std::uint64_t>(o.seed);
+  request.units = o.units.units;
 
   Terminal terminal(o.quiet);
   app::StopOnSignal stop_signals;  // not "signals": a Qt keyword macro
@@ -147,17 +149,22 @@ void add_record_command(CLI::App& top) {
   cmd->add_option("--seed", o->seed, "the mock tunnel's random seed (overrides [rig.mock] seed)")
       ->type_name("N");
   cmd->add_flag("--quiet", o->quiet, "only the per-point lines and the summary");
+  using tl::units::Quantity;
+  tl::app::add_unit_options(
+      *cmd, o->units, {Quantity::Speed, Quantity::Force, Quantity::Moment, Quantity::Length},
+      false);
   using tl::app::Exit;
   tl::app::set_help(
       *cmd,
       {"A script's [session] kind is calibration (the zero reading and the load cases), tare "
        "(the window deflection against speed) or run (a gap and pitch sweep, reduced with the "
        "latest calibration and tare). Every point is committed as it is taken; Ctrl-C stops "
-       "after discarding the point in progress. docs/sessions.md describes the scripts.",
+       "after discarding the point in progress. docs/sessions.md describes the scripts. " +
+           tl::app::units_note(false),
        {{"tunnellab record examples/sessions/calibration.toml --db lab.tldb",
          "calibrate the dynamometer (27 load cases, Table 5.2) on the mock tunnel"},
-        {"tunnellab record examples/sessions/tare.toml --db lab.tldb",
-         "the window-deflection tare, tunnel speed 0 to 30 ft/s"},
+        {"tunnellab record examples/sessions/tare.toml --db lab.tldb --speed-unit m/s",
+         "the window-deflection tare, tunnel speed 0 to 30 ft/s, its messages in m/s"},
         {"tunnellab record examples/sessions/gap-sweep.toml --db lab.tldb",
          "the CSDL model at seven gaps and three pitches, beside its prediction"}},
        {Exit::Ok, Exit::Failure, Exit::BadInput, Exit::SessionStopped}});

@@ -8,7 +8,9 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "common/error.hpp"
 #include "common/version.hpp"
+#include "session/rig.hpp"
 #include "ui/windows/main_window.hpp"
 #include "ui/windows/session_runner.hpp"
 
@@ -81,7 +83,11 @@ int main(int argc, char** argv) {
                           "After the session (or at once without one), write the window as a "
                           "PNG here; with --offscreen, then quit.",
                           "FILE.png");
-  for (const auto* o : {&db, &device, &record, &off, &shot}) cli.addOption(*o);
+  QCommandLineOption rig("rig",
+                         "The lab's rig file: the point table shows speeds in its speed_unit "
+                         "(default ft/s); a session shows its own script's rig's.",
+                         "FILE");
+  for (const auto* o : {&db, &device, &record, &off, &shot, &rig}) cli.addOption(*o);
   cli.process(app);
 
   const QString script = cli.value(record), screenshot = cli.value(shot);
@@ -102,6 +108,14 @@ int main(int argc, char** argv) {
   tl::ui::MainWindow::Options options;
   options.database = cli.value(db).toStdString();
   options.device = cli.value(device);
+  if (cli.isSet(rig)) {
+    try {
+      options.units = tl::session::load_rig_file(cli.value(rig).toStdString()).rig.units;
+    } catch (const tl::InputError& e) {
+      std::fprintf(stderr, "tunnellab-gui: %s\n", e.what());
+      return 2;
+    }
+  }
   tl::ui::MainWindow window(std::move(options));
   window.resize(1400, 900);
   window.show();

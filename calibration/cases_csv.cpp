@@ -71,10 +71,12 @@ void parse_units_comment(std::string_view body, LoadUnits& units, const std::str
 
 }  // namespace
 
-CasesTable parse_cases_csv(std::string_view text, const std::string& file_name) {
+CasesTable parse_cases_csv(std::string_view text, const std::string& file_name,
+                           const LoadUnits& unstated) {
   // Spreadsheets save "CSV UTF-8" with a byte-order mark, invisible in the header's first name.
   text = without_bom(text);
   CasesTable table;
+  table.units = unstated;
   std::array<int, 13> column_of{};  // kColumns index → field index
   bool have_header = false;
   std::set<std::string> names;
@@ -152,8 +154,8 @@ CasesTable parse_cases_csv(std::string_view text, const std::string& file_name) 
   return table;
 }
 
-CasesTable read_cases_csv(const std::filesystem::path& path) {
-  return parse_cases_csv(read_file(path, "cannot open the cases file"), path.string());
+CasesTable read_cases_csv(const std::filesystem::path& path, const LoadUnits& unstated) {
+  return parse_cases_csv(read_file(path, "cannot open the cases file"), path.string(), unstated);
 }
 
 std::string format_cases_csv(const CasesTable& table) {

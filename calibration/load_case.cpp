@@ -8,8 +8,7 @@ namespace tl::calibration {
 namespace {
 
 std::optional<double> force_unit(const std::string& name) {
-  if (name == "lb" || name == "lbf") return units::kPound;
-  if (name == "N") return 1.0;
+  if (auto u = units::find_unit(units::Quantity::Force, name)) return u->to_si;
   return std::nullopt;
 }
 
@@ -40,11 +39,21 @@ std::string LoadUnits::component_unit(int component) const {
 
 LoadUnits make_load_units(const std::string& force, const std::string& length,
                           const std::string& file, int line) {
-  if (!force_unit(force))
-    throw InputError(file, line, "force unit", "'" + force + "' is not one of lb, lbf, N");
-  if (!units::length_unit(length))
-    throw InputError(file, line, "length unit", "'" + length + "' is not one of m, mm, cm, in, ft");
+  units::parse_unit(units::Quantity::Force, force, file, line, "force unit");
+  units::parse_unit(units::Quantity::Length, length, file, line, "length unit");
   return LoadUnits{force, length};
+}
+
+LoadUnits lab_load_units(const units::LabUnits& lab) {
+  const auto parts = units::moment_parts(lab.moment);
+  if (!parts || parts->force != lab.force.name)
+    throw InputError("", 0, "moment unit",
+                     "the lab's moment unit " + lab.moment.name + " is not its force unit " +
+                         lab.force.name +
+                         " times a length: a calibration's loads are a force and a force times a "
+                         "length, so choose both in one system, or state the calibration file's "
+                         "own units");
+  return make_load_units(parts->force, parts->length);
 }
 
 }  // namespace tl::calibration

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/load.hpp"
+#include "common/units.hpp"
 
 namespace tl::calibration {
 
@@ -26,6 +27,11 @@ struct LoadUnits {
 // Throws tl::InputError naming `field` when the unit names are not known.
 LoadUnits make_load_units(const std::string& force, const std::string& length,
                           const std::string& file = {}, int line = 0);
+
+// The lab's force and moment units as a calibration writes them (a force and a length), for
+// the files that do not state their own. A moment unit that is not the force unit times a
+// length (N with lbf·in) is refused: the file must then be written in one system.
+LoadUnits lab_load_units(const units::LabUnits& lab);
 
 struct LoadCase {
   std::string name;                // the case label ("3b", "Fx@arm2 20 lb")

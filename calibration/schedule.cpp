@@ -109,16 +109,18 @@ LoadCases recorded_cases(const Schedule& schedule) {
   return cases_with_readings(schedule, readings);
 }
 
-Schedule parse_schedule(std::string_view toml_text, const std::string& file_name) {
+Schedule parse_schedule(std::string_view toml_text, const std::string& file_name,
+                        const LoadUnits& unstated) {
   const toml::table doc = parse_toml(toml_text, file_name);
   TomlTable top(doc, file_name, "");
   top.only_keys({"units", "sequence"});
   Schedule schedule;
+  schedule.units = unstated;
   if (auto units = top.table("units")) {
     units->only_keys({"force", "length"});
-    schedule.units =
-        make_load_units(units->get_or<std::string>("force", "lb"),
-                        units->get_or<std::string>("length", "in"), file_name, units->line());
+    schedule.units = make_load_units(units->get_or<std::string>("force", unstated.force),
+                                     units->get_or<std::string>("length", unstated.length),
+                                     file_name, units->line());
   }
   auto sequences = top.tables("sequence");
   if (sequences.empty())
@@ -129,8 +131,8 @@ Schedule parse_schedule(std::string_view toml_text, const std::string& file_name
   return schedule;
 }
 
-Schedule load_schedule(const std::filesystem::path& path) {
-  return parse_schedule(read_file(path, "cannot open the schedule"), path.string());
+Schedule load_schedule(const std::filesystem::path& path, const LoadUnits& unstated) {
+  return parse_schedule(read_file(path, "cannot open the schedule"), path.string(), unstated);
 }
 
 }  // namespace tl::calibration

@@ -56,8 +56,10 @@ LoadCases recorded_cases(const Schedule& schedule);
 //   arm = [0, 0, 10]
 //   weights = [5, 10, 15]
 //   readings = [[l1, .., l6], ...]   # optional, one row per weight
-// Bad input throws tl::InputError with the file, line and field.
-Schedule parse_schedule(std::string_view toml_text, const std::string& file_name = "<schedule>");
-Schedule load_schedule(const std::filesystem::path& path);
+// Bad input throws tl::InputError with the file, line and field. A unit the file does not
+// state is `unstated`'s: the lab's units (lab_load_units), lb and in by default.
+Schedule parse_schedule(std::string_view toml_text, const std::string& file_name = "<schedule>",
+                        const LoadUnits& unstated = {});
+Schedule load_schedule(const std::filesystem::path& path, const LoadUnits& unstated = {});
 
 }  // namespace tl::calibration

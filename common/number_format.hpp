@@ -99,9 +99,11 @@ inline std::string format_like(double v, double u, int min_decimals = 0) {
   return both.substr(0, both.find(" \u00b1 "));
 }
 
-// A length in a named unit ("m", "ft", "in", "mm", "cm"), two decimals: "3.50 in".
-inline std::string format_length(double m, const std::string& unit_name) {
-  return format_fixed(m / units::length_unit(unit_name).value_or(1.0), 2) + " " + unit_name;
+// An SI value shown in a unit, with its name: "20.00 ft/s", "3.50 in", "-12.3 lbf".
+inline std::string format_in(double si, const units::Unit& unit, int decimals = 2) {
+  std::string text = format_fixed(unit.from_si(si), decimals);
+  text.append(" ").append(unit.name);
+  return text;
 }
 
 // "+ 0.0198" / "- 0.0198": a term of a polynomial written out.

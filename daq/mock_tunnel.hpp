@@ -73,7 +73,7 @@ struct MockConfig {
   // (thesis §5.10, eq 5.9). The manometer reads h − h0 = ΔP/(ρ_m g).
   double water_density = rig_defaults::kWaterDensity;  // ρ, kg/m³
   double pressure_coefficient = 0.79;  // k_p: thesis, 24 ft/s gives h − h0 ≈ −85 in of water
-  double shaft_radius_m = 0.75 * 0.0254;  // the 1-1/2 in shaft of §5.6
+  double shaft_radius_m = rig_defaults::kShaftRadius;  // the 1-1/2 in shaft of §5.6
   // The dynamometer's axes as columns in wall axes (v_wall = R·v_dyn): x upstream, y to port,
   // z along the shaft away from the wall (§5.7), a rotation by π about z.
   Eigen::Matrix3d dynamometer_axes = Eigen::Vector3d(-1.0, -1.0, 1.0).asDiagonal();

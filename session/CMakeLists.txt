@@ -5,6 +5,7 @@ add_library(tl_session STATIC
   clipping.cpp
   crossflow.cpp
   export_table.cpp
+  lab_units.cpp
   measurement_session.cpp
   mock_loads.cpp
   point_reduction.cpp

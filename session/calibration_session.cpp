@@ -34,7 +34,9 @@ std::string axis_words(const Eigen::Vector3d& v, const std::string& unit, bool d
 
 Outcome run_calibration(SessionContext& ctx, const CalibrationScript& script,
                         calibration::CalibrationFile* result) {
-  const calibration::Schedule schedule = calibration::load_schedule(script.schedule);
+  // A schedule that does not state its units is in the lab's (the rig file's).
+  const calibration::Schedule schedule = calibration::load_schedule(
+      script.schedule, calibration::lab_load_units(ctx.header.rig.file_units));
   const calibration::LoadCases planned = calibration::planned_cases(schedule);
   // A schedule no calibration can come from (a component never loaded, a weight beyond any
   // balance) is refused before the first weight is hung, not after the last.

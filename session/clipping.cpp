@@ -56,15 +56,16 @@ std::string clipping_stop_reason(const ClipWatch& watch, const ClipContext& c) {
     if (ratio > worst_ratio) worst = i, worst_ratio = ratio;
   }
   if (worst >= 0) {
-    const char* unit = worst < 3 ? " N" : " N·m";
+    const units::Unit& u = c.units.load_component(worst);
+    auto load = [&u](double si) { return load_text(u.from_si(si)) + " " + u.name; };
     text.append(". The balance was calibrated up to |" + std::string(kNames[worst]) + "| " +
-                load_text(c.calibrated(worst)) + unit + "; the prediction puts " +
-                load_text(c.predicted(worst)) + unit + " on it at this speed (" +
-                load_text(worst_ratio) + " times that)");
+                load(c.calibrated(worst)) + "; the prediction puts " + load(c.predicted(worst)) +
+                " on it at this speed (" + load_text(worst_ratio) + " times that)");
   }
-  text.append(". The model (" + c.vehicle + ", " + format_significant(c.length_m, 3) + " m long, " +
-              format_significant(c.diameter_m, 3) +
-              " m across) is too large for this rig's balance at this speed: use a model of the "
+  const units::Unit& l = c.units.length;
+  auto length = [&l](double m) { return format_significant(l.from_si(m), 3) + " " + l.name; };
+  text.append(". The model (" + c.vehicle + ", " + length(c.length_m) + " long, " +
+              length(c.diameter_m) + " across) is too large for this rig's balance at this speed: use a model of the "
               "rig's size (e.g. a scale model), a lower speed, or a balance for these loads. The "
               "points taken are stored, marked clipped, without uncertainty");
   return text;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/load.hpp"
+#include "common/units.hpp"
 #include "daq/point.hpp"
 
 namespace tl::session {
@@ -41,6 +42,7 @@ struct ClipContext {
   Load6 predicted = Load6::Zero();
   std::string vehicle;
   double length_m = 0.0, diameter_m = 0.0;
+  units::LabUnits units;  // how the reason shows loads and lengths (the rig's)
 };
 
 // The reason the run stops, in one paragraph: how many points clipped on which channels, the

@@ -137,7 +137,8 @@ Cell maybe(const std::optional<double>& v) { return v ? Cell(*v) : Cell(); }
 // An unknown value (a clipped point's uncertainty is NaN) is an empty cell, never "nan".
 Cell known(double v) { return std::isfinite(v) ? Cell(v) : Cell(); }
 
-std::vector<Column> columns(const SpeedUnit& unit) {
+std::vector<Column> columns(const units::LabUnits& lab) {
+  const units::Unit& unit = lab.speed;
   std::string speed = "speed_" + unit.name;
   for (char& c : speed)
     if (c == '/') c = '_';
@@ -160,7 +161,7 @@ std::vector<Column> columns(const SpeedUnit& unit) {
       {"gap_over_d", "1", "smallest gap to the wall / maximum diameter",
        [](const ExportRow& r) { return Cell(r.gap_over_d); }},
       {speed, unit.name, "tunnel speed U used for the coefficients",
-       [to = unit.to_mps](const ExportRow& r) { return Cell(r.speed_mps / to); }},
+       [unit](const ExportRow& r) { return Cell(unit.from_si(r.speed_mps)); }},
   };
   for (auto&& c : {coefficient("Cs", "suction force towards the wall / (q S), q = rho U^2/2",
                                &ExportRow::cs, &ExportRow::u_cs),
@@ -215,12 +216,17 @@ nlohmann::json json_value(const Cell& c) {
   return nullptr;
 }
 
-nlohmann::json sidecar(const ExportTable& table, const SpeedUnit& unit) {
+nlohmann::json sidecar(const ExportTable& table, const units::LabUnits& lab) {
   nlohmann::json j;
   nlohmann::json cols = nlohmann::json::array();
-  for (const auto& c : columns(unit))
+  for (const auto& c : columns(lab))
     cols.push_back({{"name", c.name}, {"unit", c.unit}, {"meaning", c.meaning}});
   j["columns"] = cols;
+  // The units chosen for this export (the rig file's or the command's); the notebook is SI.
+  j["units"] = {{"speed", lab.speed.name},
+                {"force", lab.force.name},
+                {"moment", lab.moment.name},
+                {"length", lab.length.name}};
   nlohmann::json runs = nlohmann::json::array();
   auto pairs = [](const std::vector<std::pair<db::Id, std::string>>& list, const char* what) {
     nlohmann::json a = nlohmann::json::array();
@@ -246,8 +252,8 @@ nlohmann::json sidecar(const ExportTable& table, const SpeedUnit& unit) {
 
 }  // namespace
 
-void write_csv(const ExportTable& table, const SpeedUnit& unit, std::ostream& out) {
-  const auto cols = columns(unit);
+void write_csv(const ExportTable& table, const units::LabUnits& lab, std::ostream& out) {
+  const auto cols = columns(lab);
   for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i].name;
   out << '\n';
   for (const auto& r : table.rows) {
@@ -257,13 +263,13 @@ void write_csv(const ExportTable& table, const SpeedUnit& unit, std::ostream& ou
   }
 }
 
-void write_csv_sidecar(const ExportTable& table, const SpeedUnit& unit, std::ostream& out) {
-  out << sidecar(table, unit).dump(2) << '\n';
+void write_csv_sidecar(const ExportTable& table, const units::LabUnits& lab, std::ostream& out) {
+  out << sidecar(table, lab).dump(2) << '\n';
 }
 
-void write_json(const ExportTable& table, const SpeedUnit& unit, std::ostream& out) {
-  nlohmann::json j = sidecar(table, unit);
-  const auto cols = columns(unit);
+void write_json(const ExportTable& table, const units::LabUnits& lab, std::ostream& out) {
+  nlohmann::json j = sidecar(table, lab);
+  const auto cols = columns(lab);
   nlohmann::json list = nlohmann::json::array();
   for (const auto& r : table.rows) {
     nlohmann::json row;

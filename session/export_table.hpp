@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "session/rig.hpp"
+#include "common/units.hpp"
 #include "db/records.hpp"
 
 namespace tl::session {
@@ -61,17 +61,18 @@ ExportTable export_table(const std::filesystem::path& notebook, std::optional<db
 std::vector<ExportRow> export_rows(const std::filesystem::path& notebook,
                                    std::optional<db::Id> run);
 
-// CSV with a header whose names carry the units: speed_ft_s (or the given unit), pitch_deg.
+// CSV with a header whose names carry the units: speed_ft_s (the lab's speed unit), pitch_deg.
 // Empty cells where a prediction or its error is missing. Numbers at full double precision.
-void write_csv(const ExportTable& table, const SpeedUnit& unit, std::ostream& out);
+void write_csv(const ExportTable& table, const units::LabUnits& lab, std::ostream& out);
 
 // What a CSV does not say, for the file beside it (FILE.meta.json): each column's unit and
-// meaning (u is a standard uncertainty, k = 1), and the provenance of every run in it.
-void write_csv_sidecar(const ExportTable& table, const SpeedUnit& unit, std::ostream& out);
+// meaning (u is a standard uncertainty, k = 1), the lab's units it was written in (speed,
+// force, moment, length), and the provenance of every run in it.
+void write_csv_sidecar(const ExportTable& table, const units::LabUnits& lab, std::ostream& out);
 
 // The sidecar with the rows: {"columns": [...], "provenance": {...}, "rows": [...]}, null for
 // a missing prediction or error.
-void write_json(const ExportTable& table, const SpeedUnit& unit, std::ostream& out);
+void write_json(const ExportTable& table, const units::LabUnits& lab, std::ostream& out);
 
 // The uncertainty budgets, one line per point and source (docs/uncertainty.md): run, point,
 // source, u (the source's standard uncertainty, k = 1, in unit), distribution, its contribution

@@ -103,7 +103,7 @@ RunConfiguration run_configuration(const SessionContext& ctx, const RunScript& s
   c.panels = model::PanelCount{predictor.vehicle().nt, predictor.vehicle().nx};
   c.samples = ctx.header.samples;
   c.rate_hz = ctx.header.rate_hz;
-  c.speed_unit = rig.speed_unit.name;
+  c.speed_unit = rig.units.speed.name;
   c.water_density = rig.water_density;
   c.shaft_radius_m = rig.shaft_radius;
   c.dynamometer_depth_m = rig.dynamometer_depth;
@@ -299,6 +299,7 @@ class MeasurementRun {
     c.vehicle = predictor_.vehicle().name + ", " + script_.vehicle.filename().string();
     c.length_m = predictor_.reference().length;
     c.diameter_m = std::sqrt(4.0 * predictor_.reference().frontal_area / M_PI);
+    c.units = ctx_.header.rig.units;
     return c;
   }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/read_file.hpp"
 #include "common/units.hpp"
 
 namespace tl::session {
@@ -47,26 +48,25 @@ calibration::TypeBUncertainties RigConfig::default_uncertainty() {
   return u;
 }
 
-SpeedUnit speed_unit(const std::string& name, const std::string& file, int line,
-                     const std::string& field) {
-  if (name == "ft/s") return {name, units::kFoot};
-  if (name == "m/s") return {name, 1.0};
-  if (name == "kn") return {name, 1852.0 / 3600.0};
-  if (name == "in/s") return {name, units::kInch};
-  throw InputError(file, line, field,
-                   "unknown speed unit '" + name + "' (expected ft/s, m/s, kn or in/s)");
-}
-
 RigConfig parse_rig(TomlTable t) {
   RigConfig rig;
-  const std::string lu = t.get_or<std::string>("length_unit", "in");
-  const auto unit = units::length_unit(lu);
-  if (!unit) t.fail("length_unit", "unknown length unit '" + lu + "' (expected m, ft, in, cm, mm)");
+  // The lab's units: each key's unit read by the one owner, a bad name refused with its line.
+  auto lab_unit = [&t](const char* key, units::Quantity q, const units::Unit& fallback) {
+    const auto name = t.optional<std::string>(key);
+    return name ? units::parse_unit(q, *name, t.file(), t.line(key), t.field(key)) : fallback;
+  };
+  auto& lab = rig.units;
+  lab.length = lab_unit("length_unit", units::Quantity::Length, lab.length);
+  lab.speed = lab_unit("speed_unit", units::Quantity::Speed, lab.speed);
+  lab.force = lab_unit("force_unit", units::Quantity::Force, lab.force);
+  lab.moment = lab_unit("moment_unit", units::Quantity::Moment, units::moment_of(lab.force));
+  rig.file_units = lab;
+  const double length_si = lab.length.to_si;
   auto length = [&](const char* key, double fallback_m) {
     auto v = t.optional<double>(key);
     if (!v) return fallback_m;
     if (*v < 0) t.fail(key, "must not be negative");
-    return *v * *unit;
+    return *v * length_si;
   };
   rig.shaft_radius = length("shaft_radius", rig.shaft_radius);
   rig.dynamometer_depth = length("dynamometer_depth", rig.dynamometer_depth);
@@ -76,7 +76,7 @@ RigConfig parse_rig(TomlTable t) {
   if (auto off = t.numbers("dynamometer_offset")) {
     if (off->size() != 2)
       t.fail("dynamometer_offset", "expected [x, y]: the centre's offset from the shaft axis");
-    rig.dynamometer_offset = Eigen::Vector2d((*off)[0], (*off)[1]) * *unit;
+    rig.dynamometer_offset = Eigen::Vector2d((*off)[0], (*off)[1]) * length_si;
   }
 
   rig.water_density = t.get_or("water_density", rig.water_density);
@@ -87,9 +87,9 @@ RigConfig parse_rig(TomlTable t) {
     rig.manometer.fluid_density = m->get_or("fluid_density", rig.manometer.fluid_density);
     if (!(rig.manometer.fluid_density > 0)) m->fail("fluid_density", "must be positive (kg/m³)");
     const std::string hu = m->get_or<std::string>("unit", "in");
-    const auto h = units::length_unit(hu);
-    if (!h) m->fail("unit", "unknown length unit '" + hu + "'");
-    rig.manometer.height_unit = *h;
+    rig.manometer.height_unit =
+        units::parse_unit(units::Quantity::Length, hu, m->file(), m->line("unit"), m->field("unit"))
+            .to_si;
     rig.manometer_unit = hu;
     rig.manometer_rest = m->get_or("rest_reading", rig.manometer_rest);
     rig.manometer_sigma = m->get_or("sigma", rig.manometer_sigma);
@@ -97,8 +97,6 @@ RigConfig parse_rig(TomlTable t) {
     m->finish();
   }
 
-  rig.speed_unit = speed_unit(t.get_or<std::string>("speed_unit", "ft/s"), t.file(),
-                              t.line("speed_unit"), t.field("speed_unit"));
   rig.speed_sigma = t.get_or("speed_sigma_relative", rig.speed_sigma);
   if (!(rig.speed_sigma >= 0 && rig.speed_sigma < 1))
     t.fail("speed_sigma_relative", "expected a fraction between 0 and 1");
@@ -106,7 +104,7 @@ RigConfig parse_rig(TomlTable t) {
   if (auto tc = t.table("tunnel")) {
     // U = k·RPM + U0, k and U0 in the rig's speed unit.
     TunnelSpeedCalibration cal;
-    const double su = rig.speed_unit.to_mps;
+    const double su = rig.units.speed.to_si;
     cal.k = tc->required<double>("per_rpm") * su;
     cal.u0 = tc->get_or("offset", 0.0) * su;
     cal.sigma_k = tc->get_or("sigma_per_rpm", 0.0) * su;
@@ -127,8 +125,8 @@ RigConfig parse_rig(TomlTable t) {
       return *v * scale;
     };
     auto& b = rig.uncertainty;
-    b.shaft_radius_m = sigma("shaft_radius", b.shaft_radius_m, *unit);
-    b.lever_arm_m = sigma("lever_arm", b.lever_arm_m, *unit);
+    b.shaft_radius_m = sigma("shaft_radius", b.shaft_radius_m, length_si);
+    b.lever_arm_m = sigma("lever_arm", b.lever_arm_m, length_si);
     b.water_density_kgm3 = sigma("water_density", b.water_density_kgm3, 1.0);
     b.weight_relative = sigma("weight_relative", b.weight_relative, 1.0);
     b.zero_drift_v_per_s = sigma("zero_drift_v_per_s", b.zero_drift_v_per_s, 1.0);
@@ -147,10 +145,10 @@ MockSettings parse_mock(std::optional<TomlTable> t, const RigConfig& rig) {
   c.dynamometer_axes = axes_of(*t, "dynamometer_axes", c.dynamometer_axes);
   if (auto r = t->optional<double>("shaft_radius")) {
     const std::string lu = t->get_or<std::string>("length_unit", "in");
-    const auto unit = units::length_unit(lu);
-    if (!unit) t->fail("length_unit", "unknown length unit '" + lu + "'");
+    const units::Unit unit = units::parse_unit(units::Quantity::Length, lu, t->file(),
+                                               t->line("length_unit"), t->field("length_unit"));
     if (!(*r > 0)) t->fail("shaft_radius", "must be positive");
-    c.shaft_radius_m = *r * *unit;
+    c.shaft_radius_m = unit.in_si(*r);
   }
   c.speed_error_relative = t->get_or("speed_error_relative", c.speed_error_relative);
   if (!(std::abs(c.speed_error_relative) < 0.5))
@@ -207,6 +205,22 @@ MockSettings parse_mock(std::optional<TomlTable> t, const RigConfig& rig) {
     t->fail("separation_station", "expected a fraction of the body length, 0 to 1");
   t->finish();
   return mock;
+}
+
+RigFile load_rig_file(const std::filesystem::path& path) {
+  const std::optional<std::string> text = read_file_if_readable(path);
+  if (!text) throw InputError(path.string(), 0, "", "cannot read the rig file");
+  const toml::table doc = parse_toml(*text, path.string());
+  TomlTable top(doc, path.string(), "");
+  std::optional<TomlTable> rig_table = top.table("rig");
+  if (!rig_table)
+    throw InputError(path.string(), 1, "rig", "missing: a rig file holds a [rig] table");
+  top.finish();
+  auto mock_table = rig_table->table("mock");
+  RigFile f;
+  f.rig = parse_rig(*rig_table);
+  f.mock = parse_mock(mock_table, f.rig);
+  return f;
 }
 
 daq::MockConfig consistent_mock_config(const MockSettings& mock, const RigConfig& rig) {

@@ -1,6 +1,7 @@
 // The water tunnel and its balance as a session sees them: fluid, shaft, manometer, speed, mock.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -9,18 +10,11 @@
 #include "calibration/uncertainty_budget.hpp"
 #include "common/toml_table.hpp"
 #include "common/tunnel_speed.hpp"
+#include "common/units.hpp"
 #include "daq/mock_tunnel.hpp"
 #include "common/rig_defaults.hpp"
 
 namespace tl::session {
-
-// A speed unit as the lab writes it ("ft/s", "m/s", "kn") and its size in m/s.
-struct SpeedUnit {
-  std::string name = "ft/s";
-  double to_mps = 0.3048;
-};
-SpeedUnit speed_unit(const std::string& name, const std::string& file = {}, int line = 0,
-                     const std::string& field = "speed_unit");
 
 // Everything about the rig that the reduction and the mock tunnel must agree on. SI inside.
 struct RigConfig {
@@ -38,7 +32,11 @@ struct RigConfig {
   std::optional<TunnelSpeedCalibration> tunnel;  // RPM -> U
   double speed_sigma = 0.01;  // relative standard uncertainty of a speed given directly
   double rpm_sigma = 2.0;     // standard uncertainty of an RPM reading
-  SpeedUnit speed_unit;       // how speeds are written in scripts and shown
+  // The lab's units (speed_unit, force_unit, moment_unit, length_unit): how the rig file and
+  // the scripts and schedules that use it are written (file_units), and how every view shows
+  // speeds, loads and lengths (units: the same unless a command's options override them).
+  units::LabUnits file_units;
+  units::LabUnits units;
   // [rig.uncertainty]: the Type B standard uncertainties of the budget (docs/uncertainty.md).
   calibration::TypeBUncertainties uncertainty = default_uncertainty();
 
@@ -59,8 +57,16 @@ struct MockSettings {
 };
 
 // Reads a [rig] table (and its optional [rig.mock] sub-table) of a session script or rig file;
-// absent keys keep the defaults above. Lengths in `length_unit` (default "in").
+// absent keys keep the defaults above. Lengths in `length_unit` (default "in"), speeds in
+// `speed_unit` (default "ft/s").
 RigConfig parse_rig(TomlTable table);
+// A rig file (a [rig] table and its [rig.mock]), e.g. examples/rig.toml; an unreadable file or
+// one without [rig] is an InputError naming it.
+struct RigFile {
+  RigConfig rig;
+  MockSettings mock;
+};
+RigFile load_rig_file(const std::filesystem::path& path);
 MockSettings parse_mock(std::optional<TomlTable> table, const RigConfig& rig);
 
 // The mock's device settings with what it shares with the rig as a fact rather than a model:

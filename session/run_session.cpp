@@ -65,6 +65,7 @@ SessionResult run_session(const SessionRequest& request, const Observer& observe
   if (!request.device.empty()) h.device = request.device;
   if (request.seed) h.mock.config.seed = *request.seed;
   if (request.interactive) h.interactive = *request.interactive;
+  h.rig.units = with_options(h.rig.units, request.units);
 
   daq::DeviceOptions options;
   options.mock = consistent_mock_config(h.mock, h.rig);

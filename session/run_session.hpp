@@ -10,6 +10,7 @@
 #include <string>
 
 #include "calibration/calibration_file.hpp"
+#include "session/lab_units.hpp"
 #include "session/observer.hpp"
 #include "session/script.hpp"
 #include "session/session.hpp"
@@ -24,6 +25,8 @@ struct SessionRequest {
   std::optional<bool> interactive;    // overrides the script's: wait for the operator at prompts
   // Overrides the rig's [rig.mock] realtime: pace the mock tunnel at the scan rate (a live view).
   std::optional<bool> realtime_mock;
+  // Override the rig's units in what the session says (the script's numbers stay in its own).
+  UnitOptions units;
 };
 
 struct SessionResult {

@@ -50,7 +50,7 @@ StoredRef parse_ref(TomlTable& t, const char* key, bool none_allowed,
 
 double positive_speed(TomlTable& t, const char* key, double value, const RigConfig& rig) {
   if (!(value > 0)) t.fail(key, "a tunnel speed must be positive");
-  return value * rig.speed_unit.to_mps;
+  return rig.units.speed.in_si(value);
 }
 
 PointPlan parse_point(TomlTable& p, const RigConfig& rig, std::optional<double> default_speed) {
@@ -92,7 +92,7 @@ PointPlan parse_point(TomlTable& p, const RigConfig& rig, std::optional<double> 
     const double u = rig.tunnel->speed(*r);
     if (!(std::isfinite(u) && u > 0))
       p.fail("rpm", "the rig's tunnel calibration ([rig.tunnel]) gives " +
-                        short_number(u / rig.speed_unit.to_mps) + " " + rig.speed_unit.name +
+                        short_number(rig.units.speed.from_si(u)) + " " + rig.units.speed.name +
                         " at this RPM; expected a positive speed");
     plan.rpm = *r;
   }
@@ -132,21 +132,15 @@ void parse_header(TomlTable& s, SessionHeader& h) {
 // The rig: inline [rig], or a rig file named in [session] rig = "...", not both.
 void parse_rig_of(TomlTable& top, TomlTable& s, const std::filesystem::path& file,
                   SessionHeader& h) {
-  std::optional<toml::table> rig_doc;
   std::optional<TomlTable> rig_table = top.table("rig");
   if (auto rig_file = s.optional<std::string>("rig")) {
     if (rig_table) s.fail("rig", "the rig is given twice: here and in a [rig] table");
     const auto path = relative_to(file, *rig_file);
-    const std::optional<std::string> rig_text = read_file_if_readable(path);
-    if (!rig_text) s.fail("rig", "cannot read the rig file " + path.string());
-    rig_doc = parse_toml(*rig_text, path.string());
-    TomlTable rig_top(*rig_doc, path.string(), "");
-    rig_table = rig_top.table("rig");
-    if (!rig_table)
-      throw InputError(path.string(), 1, "rig", "missing: a rig file holds a [rig] table");
-    rig_top.finish();
-  }
-  if (rig_table) {
+    if (!read_file_if_readable(path)) s.fail("rig", "cannot read the rig file " + path.string());
+    RigFile rig = load_rig_file(path);
+    h.rig = std::move(rig.rig);
+    h.mock = std::move(rig.mock);
+  } else if (rig_table) {
     auto mock_table = rig_table->table("mock");
     h.rig = parse_rig(*rig_table);
     h.mock = parse_mock(mock_table, h.rig);

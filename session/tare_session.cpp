@@ -9,7 +9,6 @@
 #include "common/number_format.hpp"
 #include "common/read_file.hpp"
 #include "db/reprocess.hpp"
-#include "session/speed_text.hpp"
 #include "session/records.hpp"
 #include "session/session_context.hpp"
 #include "session/session_run.hpp"
@@ -35,11 +34,11 @@ void check_shaft_sense(const SessionHeader& header, const std::vector<double>& s
   const double read = errors[fastest] + shaft[fastest];
   if (std::abs(errors[fastest]) > std::abs(shaft[fastest]))
     throw InputError(header.file, 0, "rig.dynamometer_axes",
-                     "at " + format_speed(speeds[fastest], header.rig.speed_unit) +
-                         " the balance reads " + format_fixed(read, 3) +
-                         " N on its z axis where the rig file's shaft-pressure force is " +
-                         format_fixed(shaft[fastest], 3) +
-                         " N: the dynamometer's z sense (or the shaft radius) in the rig file "
+                     "at " + format_in(speeds[fastest], header.rig.units.speed) +
+                         " the balance reads " + format_in(read, header.rig.units.force, 3) +
+                         " on its z axis where the rig file's shaft-pressure force is " +
+                         format_in(shaft[fastest], header.rig.units.force, 3) +
+                         ": the dynamometer's z sense (or the shaft radius) in the rig file "
                          "does not describe this rig; no window-deflection fit was stored");
 }
 
@@ -140,7 +139,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
     if (!ctx.tunnel->set_flow(U, true)) return stopped();
     auto h = ctx.tunnel->manometer(std::nullopt);
     if (!h) return stopped();
-    auto a = ctx.acquire("tare at " + format_speed(U, rig.speed_unit));
+    auto a = ctx.acquire("tare at " + format_in(U, rig.units.speed));
     if (!a) return stopped();
     db::PointRecord rec = point_record(a->point, db::PointKind::Tare);
     rec.run_id = run_id;
@@ -160,7 +159,7 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
     r.total = static_cast<int>(script.speeds.size());
     r.kind = "tare";
     r.speed_mps = U;
-    r.label = "Z-force error " + format_fixed(errors.back(), 3) + " N";
+    r.label = "Z-force error " + format_in(errors.back(), rig.units.force, 3);
     if (ctx.observer.point_done) ctx.observer.point_done(r);
   }
   ctx.tunnel->set_flow(0.0, false);
@@ -196,10 +195,14 @@ Outcome run_tare(SessionContext& ctx, const TareScript& script, const StoredRef&
                    "window-deflection fit " + std::to_string(out.id) + " from its speeds");
   out.complete = true;
   out.points = static_cast<int>(speeds.size());
-  out.summary = "window-deflection fit " + std::to_string(out.id) +
-                " stored: y = " + format_fixed(fit.a, 5) + " U² " + format_term(fit.b, 5) + " U " +
-                format_term(fit.c, 4) + " N (U in m/s), rms residual " +
-                format_fixed(fit.residual_rms, 4) + " N";
+  // Stored in SI; said in the lab's units: y in force units, U in speed units.
+  const units::Unit& su = rig.units.speed;
+  const units::Unit& fu = rig.units.force;
+  out.summary = "window-deflection fit " + std::to_string(out.id) + " stored: y = " +
+                format_fixed(fu.from_si(fit.a) * su.to_si * su.to_si, 5) + " U² " +
+                format_term(fu.from_si(fit.b) * su.to_si, 5) + " U " +
+                format_term(fu.from_si(fit.c), 4) + " " + fu.name + " (U in " + su.name +
+                "), rms residual " + format_in(fit.residual_rms, fu, 4);
   return out;
 }
 

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "common/number_format.hpp"
-#include "session/speed_text.hpp"
 
 namespace tl::session {
 
@@ -17,7 +16,7 @@ std::optional<std::string> TunnelRequests::flow(double speed, bool running) {
   running_ = running;
   speed_ = speed;
   if (!running) return "stop the tunnel and let the water settle";
-  return "run the tunnel at " + format_speed(speed, rig_.speed_unit);
+  return "run the tunnel at " + format_in(speed, rig_.units.speed);
 }
 
 std::optional<std::string> TunnelRequests::model(double wall_height, double pitch, bool present) {
@@ -26,7 +25,7 @@ std::optional<std::string> TunnelRequests::model(double wall_height, double pitc
   height_ = wall_height;
   pitch_ = pitch;
   if (!present) return "remove the model; set the shaft flush with the wall";
-  return "set the model at " + format_length(wall_height, "in") + " wall-to-axis height, pitch " +
+  return "set the model at " + format_in(wall_height, rig_.units.length) + " wall-to-axis height, pitch " +
          format_fixed(pitch * 180 / M_PI, 1) + " deg";
 }
 

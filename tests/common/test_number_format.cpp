@@ -63,7 +63,9 @@ TEST(FormatNumber, FixedSignificantAndPolynomialTerms) {
   EXPECT_EQ(format_significant_or_dash(std::nan(""), 3), "—");
   EXPECT_EQ(format_term(-0.0198, 4), "- 0.0198");
   EXPECT_EQ(format_term(0.0198, 4), "+ 0.0198");
-  EXPECT_EQ(format_length(3.5 * 0.0254, "in"), "3.50 in");
+  // 3.5 in and 20 ft/s given in SI come back in the unit, with its name.
+  EXPECT_EQ(format_in(3.5 * 0.0254, *units::find_unit(units::Quantity::Length, "in")), "3.50 in");
+  EXPECT_EQ(format_in(6.096, *units::find_unit(units::Quantity::Speed, "ft/s")), "20.00 ft/s");
 }
 
 }  // namespace

@@ -23,6 +23,10 @@ set_tests_properties(e2e.record_killed_keeps_every_point e2e.record_stops_on_a_c
   e2e.reprocess_with_the_same_calibration_gives_the_same_coefficients
   e2e.every_help_page_has_examples_that_work
   PROPERTIES LABELS "e2e" TIMEOUT 600)
+add_test(NAME e2e.the_rig_files_units_are_spoken_by_every_command
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lab_units.sh $<TARGET_FILE:tunnellab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.the_rig_files_units_are_spoken_by_every_command
+  PROPERTIES LABELS "e2e" TIMEOUT 600)
 add_test(NAME e2e.mock_faults_from_the_rig_file_are_met_as_in_the_tunnel
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rehearse_faults.sh $<TARGET_FILE:tunnellab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.mock_faults_from_the_rig_file_are_met_as_in_the_tunnel

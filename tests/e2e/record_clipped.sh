@@ -28,7 +28,8 @@ status=0
 [ "$status" -eq 3 ] || { cat out.txt; fail "a clipping run exited $status, expected 3 (stopped)"; }
 grep -q "3 of the first 3 points clipped" out.txt || fail "no reason for the stop: $(cat out.txt)"
 grep -q "calibrated up to" out.txt || fail "the stop does not name the balance's range: $(cat out.txt)"
-grep -q "csdl666.inp, 8.23 m long" out.txt || fail "the stop does not name the model's size: $(cat out.txt)"
+# The rig's length unit is the inch: 27 ft is 324 in.
+grep -q "csdl666.inp, 324 in long" out.txt || fail "the stop does not name the model's size: $(cat out.txt)"
 run=$(sqlite3 t.db "SELECT max(id) FROM runs WHERE kind = 'measurement'")
 [ "$(sqlite3 t.db "SELECT status FROM runs WHERE id = $run")" = aborted ] || fail "the run is not marked aborted"
 [ "$(sqlite3 t.db "SELECT count(*) FROM points WHERE run_id = $run AND kind = 'measurement'")" -eq 3 ] \

@@ -39,7 +39,7 @@ TEST_F(Exported, CsvHasEveryCoefficientWithItsUncertaintyAndTheVehicle) {
   EXPECT_EQ(table.rows[0].point, 1);  // the measurement's number, not its sequence (2)
   EXPECT_EQ(table.rows[1].point, 2);
   std::ostringstream csv;
-  write_csv(table, SpeedUnit{}, csv);
+  write_csv(table, units::LabUnits{}, csv);
   std::istringstream lines(csv.str());
   std::string header, first;
   std::getline(lines, header);
@@ -63,7 +63,7 @@ TEST_F(Exported, CsvHasEveryCoefficientWithItsUncertaintyAndTheVehicle) {
 TEST_F(Exported, SidecarSaysWhatUIsAndWhereTheNumbersComeFrom) {
   const ExportTable table = export_table(store.path(), ids.run);
   std::ostringstream out;
-  write_csv_sidecar(table, SpeedUnit{}, out);
+  write_csv_sidecar(table, units::LabUnits{}, out);
   const auto j = nlohmann::json::parse(out.str());
   bool found_u = false;
   for (const auto& c : j["columns"])
@@ -82,12 +82,41 @@ TEST_F(Exported, SidecarSaysWhatUIsAndWhereTheNumbersComeFrom) {
   EXPECT_FALSE(j.contains("rows"));  // the rows are the CSV's
   // The JSON export is the sidecar with the rows, by the same column names.
   std::ostringstream json;
-  write_json(table, SpeedUnit{}, json);
+  write_json(table, units::LabUnits{}, json);
   const auto all = nlohmann::json::parse(json.str());
   ASSERT_EQ(all["rows"].size(), 2u);
   EXPECT_EQ(all["rows"][1]["point"], 2);
   EXPECT_TRUE(all["rows"][0]["Cs_pred"].is_null());  // no prediction stored: null, not 0
   EXPECT_EQ(all["columns"], j["columns"]);
+}
+
+// The lab's units reach the CSV's speed column and header and the sidecar's units; the
+// notebook's m/s are divided by the unit's size and nothing else (a point's stored speed is
+// 0.1·sequence + 1/3 m/s: in ft/s it is that over 0.3048 exactly, in m/s unchanged).
+TEST_F(Exported, TheLabsUnitsNameTheSpeedColumnAndTheSidecar) {
+  const ExportTable table = export_table(store.path(), ids.run);
+  units::LabUnits si;
+  si.speed = *units::find_unit(units::Quantity::Speed, "m/s");
+  si.force = *units::find_unit(units::Quantity::Force, "N");
+  si.moment = units::moment_of(si.force);
+  si.length = *units::find_unit(units::Quantity::Length, "m");
+  std::ostringstream json;
+  write_json(table, si, json);
+  const auto j = nlohmann::json::parse(json.str());
+  EXPECT_EQ(j["units"], nlohmann::json({{"speed", "m/s"}, {"force", "N"}, {"moment", "N·m"},
+                                        {"length", "m"}}));
+  const double stored = table.rows[0].speed_mps;
+  EXPECT_EQ(j["rows"][0]["speed_m_s"].get<double>(), stored);
+  bool named = false;
+  for (const auto& c : j["columns"])
+    if (c["name"] == "speed_m_s") named = c["unit"] == "m/s";
+  EXPECT_TRUE(named) << j["columns"];
+  std::ostringstream feet;
+  write_json(table, units::LabUnits{}, feet);
+  const auto f = nlohmann::json::parse(feet.str());
+  EXPECT_EQ(f["units"]["speed"], "ft/s");
+  EXPECT_EQ(f["units"]["moment"], "lbf·in");
+  EXPECT_EQ(f["rows"][0]["speed_ft_s"].get<double>(), stored / 0.3048);
 }
 
 }  // namespace

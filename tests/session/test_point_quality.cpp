@@ -107,11 +107,18 @@ TEST(ClipWatch, StopsWhenMostOfAtLeastThreePointsClipNotForOne) {
   c.vehicle = "CSDL full scale";
   c.length_m = 8.23;
   c.diameter_m = 0.8;
+  c.units.force = *units::find_unit(units::Quantity::Force, "N");
+  c.units.length = *units::find_unit(units::Quantity::Length, "m");
   const std::string why = clipping_stop_reason(all, c);
   EXPECT_NE(why.find("3 of the first 3 points clipped"), std::string::npos) << why;
   EXPECT_NE(why.find("calibrated up to |Fz| 200 N"), std::string::npos) << why;  // 60x, the worst
   EXPECT_NE(why.find("12000 N"), std::string::npos) << why;
   EXPECT_NE(why.find("8.23 m long"), std::string::npos) << why;
+  // The same in the thesis's units: 200 N is 44.96 lbf, 8.23 m is 324.0 in (3 digits: 324).
+  c.units = units::LabUnits{};
+  const std::string thesis = clipping_stop_reason(all, c);
+  EXPECT_NE(thesis.find("calibrated up to |Fz| 45 lbf"), std::string::npos) << thesis;
+  EXPECT_NE(thesis.find("324 in long"), std::string::npos) << thesis;
 }
 
 }  // namespace

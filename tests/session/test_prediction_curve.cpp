@@ -131,7 +131,7 @@ TEST_F(PredictionCurve, AnAccuracyChoosesOneMeshForTheRunAndEachPredictionKeepsI
     EXPECT_EQ(*row.cs_pred, p.cs);
   }
   std::ostringstream csv;
-  session::write_csv(table, session::SpeedUnit{}, csv);
+  session::write_csv(table, units::LabUnits{}, csv);
   const std::string text = csv.str();
   EXPECT_NE(text.find(",Cs_pred,Cs_pred_error,Cm_pred,Cm_pred_error,"), std::string::npos) << text;
   EXPECT_NE(text.find(format_round_trip(*rows[0].cs_pred) + "," +

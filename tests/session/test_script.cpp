@@ -160,3 +160,41 @@ speeds = [4, 8, 12]
   EXPECT_EQ(s.header.mock.config.seed, 9u);
   EXPECT_EQ(std::get<tl::session::TareScript>(s.body).speeds.size(), 3u);
 }
+
+// The lab's units from the rig: a script in m/s is read in m/s (6.096 m/s stays 6.096, where
+// the default ft/s would make it 1.858); a force alone brings its own moment; every view gets
+// the same set, and file_units keeps how the files were written.
+TEST(SessionScript, TheRigsUnitsAreTheLabsForInputAndForEveryView) {
+  auto s = parse_session_script(R"([session]
+kind = "tare"
+[rig]
+speed_unit = "m/s"
+force_unit = "N"
+length_unit = "mm"
+[tare]
+speeds = [1.2192, 6.096, 7.3152]
+)",
+                                "/lab/t.toml");
+  const auto& lab = s.header.rig.units;
+  EXPECT_EQ(lab.speed.name, "m/s");
+  EXPECT_EQ(lab.force.name, "N");
+  EXPECT_EQ(lab.moment.name, "N·m");  // from force_unit = "N"
+  EXPECT_EQ(lab.length.name, "mm");
+  EXPECT_EQ(s.header.rig.file_units, lab);
+  EXPECT_DOUBLE_EQ(std::get<tl::session::TareScript>(s.body).speeds[1], 6.096);
+}
+
+TEST(SessionScript, AnUnknownUnitInTheRigNamesItsLineKeyAndTheAcceptedNames) {
+  const std::string msg = error_of(R"([session]
+kind = "tare"
+[rig]
+speed_unit = "m/s"
+moment_unit = "kg*m"
+[tare]
+speeds = [4, 8, 12]
+)");
+  EXPECT_NE(msg.find("/lab/s.toml:5: rig.moment_unit: unknown moment unit 'kg*m' (expected N·m, "
+                     "lbf·in or lbf·ft)"),
+            std::string::npos)
+      << msg;
+}

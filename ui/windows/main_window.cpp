@@ -159,6 +159,7 @@ void MainWindow::open_database(const QString& path) {
   long long newest = 0;
   for (int i = 0; i < runs->rowCount(); ++i)
     newest = std::max(newest, runs->item(i, 0)->data(Qt::UserRole).toLongLong());
+  run_view_->set_units(options_.units);  // a session's own units were its run's
   if (newest > 0) run_view_->show_run(options_.database, newest);
 }
 
@@ -189,9 +190,11 @@ bool MainWindow::run_session_script(const QString& script) {
   session_input_ = {};
   session_input_.simulated = device == "mock";
   // A run is open until the session's end shows the stored run; other sessions show no run.
+  run_view_->set_units(options_.units);
   try {
-    if (session::load_session_script(r.script).header.kind == session::SessionKind::Run)
-      session_input_.state = RunState::Open;
+    const session::SessionHeader header = session::load_session_script(r.script).header;
+    if (header.kind == session::SessionKind::Run) session_input_.state = RunState::Open;
+    run_view_->set_units(header.rig.units);  // the units the session itself speaks
   } catch (const std::exception&) {
     // The session reads the script itself and reports what is wrong with it.
   }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "common/units.hpp"
 #include "daq/point.hpp"
 #include "ui/windows/device_bar.hpp"
 #include "ui/figures/run_figures.hpp"
@@ -31,6 +32,7 @@ class MainWindow : public QMainWindow {
     std::filesystem::path database;  // shown in the browser and followed; may be empty
     QString device = "mock";         // preselected in the device bar
     DeviceBar::Factory factory = DeviceBar::default_factory();
+    units::LabUnits units;  // the lab's (tunnellab-gui --rig); a session shows its script's rig's
   };
   explicit MainWindow(Options options, QWidget* parent = nullptr);
   ~MainWindow() override;

@@ -27,6 +27,13 @@ std::vector<PointRow> point_rows(const RunFigureInput& input) {
 
 PointTableModel::PointTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
+void PointTableModel::set_units(const units::LabUnits& lab) {
+  if (lab == units_) return;
+  units_ = lab;
+  emit headerDataChanged(Qt::Horizontal, Speed, Speed);
+  if (!rows_.empty()) emit dataChanged(index(0, Speed), index(rowCount() - 1, Speed));
+}
+
 void PointTableModel::set_rows(std::vector<PointRow> rows) {
   beginResetModel();
   rows_ = std::move(rows);
@@ -72,7 +79,7 @@ QVariant PointTableModel::headerData(int section, Qt::Orientation o, int role) c
     case Pitch:
       return "pitch (°)";
     case Speed:
-      return "U (m/s)";
+      return QString::fromStdString("U (" + units_.speed.name + ")");
     case Cs:
       return "Cs ± u";
     case Cm:
@@ -106,7 +113,7 @@ QVariant PointTableModel::data(const QModelIndex& index, int role) const {
     case Pitch:
       return s(format_fixed(std::round(p.pitch_deg * 10.0) / 10.0 + 0.0, 1));
     case Speed:
-      return s(format_fixed(p.speed_mps, 2));
+      return s(format_fixed(units_.speed.from_si(p.speed_mps), 2));
     case Cs:
       return s(format_pm(p.cs, p.u_cs));
     case Cm:

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/units.hpp"
 #include "ui/figures/run_figures.hpp"
 
 namespace tl::ui {
@@ -24,6 +25,9 @@ class PointTableModel : public QAbstractTableModel {
 
   explicit PointTableModel(QObject* parent = nullptr);
 
+  // The lab's units for the speed column (its header names the unit); the thesis's by default.
+  void set_units(const units::LabUnits& lab);
+  const units::LabUnits& units() const { return units_; }
   void set_rows(std::vector<PointRow> rows);
   void append_row(const PointRow& row);
   const std::vector<PointRow>& rows() const { return rows_; }
@@ -35,6 +39,7 @@ class PointTableModel : public QAbstractTableModel {
 
  private:
   std::vector<PointRow> rows_;
+  units::LabUnits units_;
 };
 
 }  // namespace tl::ui

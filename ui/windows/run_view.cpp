@@ -74,6 +74,8 @@ RunView::~RunView() = default;
 
 QString RunView::message() const { return message_->text(); }
 
+void RunView::set_units(const units::LabUnits& lab) { model_->set_units(lab); }
+
 void RunView::clear() {
   timer_->stop();
   reader_.reset();

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "common/units.hpp"
 #include "db/records.hpp"
 #include "ui/figures/run_figures.hpp"
 
@@ -39,6 +40,8 @@ class RunView : public QWidget {
   // Shows points handed over directly (an in-process session), replacing what is shown.
   void show_input(const RunFigureInput& input);
   void clear();
+  // The units its table shows speeds in (the lab's rig file, or the running script's rig).
+  void set_units(const units::LabUnits& lab);
   // Polls once now (tests call it instead of waiting for the timer).
   void poll();
 

@@ -35,7 +35,7 @@ inline void check_rig(const RigConfig& rig, const MockSettings& mock) {
   require_non_negative(rig.manometer_sigma, "rig.manometer.sigma");
   require_non_negative(rig.speed_sigma, "rig.speed_sigma_relative");
   require_non_negative(rig.rpm_sigma, "rig.tunnel.rpm_sigma");
-  require_positive(rig.speed_unit.to_mps, "rig.speed_unit");
+  require_positive(rig.units.speed.to_si, "rig.speed_unit");
   if (rig.tunnel) {
     require_positive(rig.tunnel->k, "rig.tunnel.per_rpm");
     require_finite(rig.tunnel->u0, "rig.tunnel.offset");

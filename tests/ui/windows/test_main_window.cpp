@@ -88,6 +88,27 @@ TEST_F(MainWindowTest, FollowsTheNewestRunAndShowsItsPointsAndPlots) {
   EXPECT_NE(v->model()->index(0, PointTableModel::CsPred).data().toString(), "—");
 }
 
+// The point table's speed column names its unit and shows the stored speed in it: the
+// fixture's 5 m/s is 16.40 ft/s (5/0.3048 = 16.404) by default, and 5.00 for a lab whose rig
+// file (tunnellab-gui --rig) says m/s; a unit the table did not convert would show 5.00 ft/s.
+TEST_F(MainWindowTest, PointTableShowsSpeedsInTheLabsUnitAndSaysWhichUnit) {
+  MainWindow thesis({db_, "mock", mock_factory(false)});
+  thesis.browser()->select_run(fixture_.run);
+  const PointTableModel* m = thesis.browser()->run_view()->model();
+  ASSERT_GT(m->rowCount(), 0);
+  EXPECT_EQ(m->headerData(PointTableModel::Speed, Qt::Horizontal).toString(), "U (ft/s)");
+  EXPECT_EQ(m->index(0, PointTableModel::Speed).data().toString(), "16.40");
+
+  MainWindow::Options o{db_, "mock", mock_factory(false)};
+  o.units.speed = *units::find_unit(units::Quantity::Speed, "m/s");
+  MainWindow si(o);
+  si.browser()->select_run(fixture_.run);
+  const PointTableModel* s = si.browser()->run_view()->model();
+  EXPECT_EQ(s->headerData(PointTableModel::Speed, Qt::Horizontal).toString(), "U (m/s)");
+  EXPECT_EQ(s->index(0, PointTableModel::Speed).data().toString(), "5.00");
+  EXPECT_EQ(si.run_view()->model()->units().speed.name, "m/s");  // the tunnel tab's too
+}
+
 TEST_F(MainWindowTest, ShowsTheSelectedPointsUncertaintyBudgetLargestShareFirst) {
   RunView v(RunView::Layout::PlotsBesideTable);
   v.show_run(db_, fixture_.run, 0);
