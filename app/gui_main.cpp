@@ -108,15 +108,17 @@ int main(int argc, char** argv) {
   tl::ui::MainWindow::Options options;
   options.database = cli.value(db).toStdString();
   options.device = cli.value(device);
+  tl::units::LabUnits lab;
   if (cli.isSet(rig)) {
     try {
-      options.units = tl::session::load_rig_file(cli.value(rig).toStdString()).rig.units;
+      lab = tl::session::load_rig_file(cli.value(rig).toStdString()).rig.units;
     } catch (const tl::InputError& e) {
       std::fprintf(stderr, "tunnellab-gui: %s\n", e.what());
       return 2;
     }
   }
   tl::ui::MainWindow window(std::move(options));
+  window.set_lab_units(lab);
   window.resize(1400, 900);
   window.show();
 

@@ -151,6 +151,12 @@ void MainWindow::point_failed(const QString& message, bool cancelled) {
   show_message("The point was discarded. " + message, true);
 }
 
+void MainWindow::set_lab_units(const units::LabUnits& lab) {
+  lab_units_ = lab;
+  if (!session_->busy()) run_view_->set_units(lab);
+  browser_->run_view()->set_units(lab);
+}
+
 void MainWindow::open_database(const QString& path) {
   options_.database = path.toStdString();
   if (!browser_->open_database(options_.database)) return;
@@ -159,7 +165,7 @@ void MainWindow::open_database(const QString& path) {
   long long newest = 0;
   for (int i = 0; i < runs->rowCount(); ++i)
     newest = std::max(newest, runs->item(i, 0)->data(Qt::UserRole).toLongLong());
-  run_view_->set_units(options_.units);  // a session's own units were its run's
+  run_view_->set_units(lab_units_);  // a session's own units were its run's
   if (newest > 0) run_view_->show_run(options_.database, newest);
 }
 
@@ -190,7 +196,7 @@ bool MainWindow::run_session_script(const QString& script) {
   session_input_ = {};
   session_input_.simulated = device == "mock";
   // A run is open until the session's end shows the stored run; other sessions show no run.
-  run_view_->set_units(options_.units);
+  run_view_->set_units(lab_units_);
   try {
     const session::SessionHeader header = session::load_session_script(r.script).header;
     if (header.kind == session::SessionKind::Run) session_input_.state = RunState::Open;

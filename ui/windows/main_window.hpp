@@ -32,7 +32,6 @@ class MainWindow : public QMainWindow {
     std::filesystem::path database;  // shown in the browser and followed; may be empty
     QString device = "mock";         // preselected in the device bar
     DeviceBar::Factory factory = DeviceBar::default_factory();
-    units::LabUnits units;  // the lab's (tunnellab-gui --rig); a session shows its script's rig's
   };
   explicit MainWindow(Options options, QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -46,6 +45,9 @@ class MainWindow : public QMainWindow {
   SessionRunner* session_runner() const { return session_; }
   QTabWidget* tabs() const { return tabs_; }
   QString banner_text() const;
+  // The lab's units (tunnellab-gui --rig): the point tables show speeds in them; a session's
+  // run is shown in its own script's rig's units while it runs.
+  void set_lab_units(const units::LabUnits& lab);
 
  public slots:
   void take_point();
@@ -98,6 +100,7 @@ class MainWindow : public QMainWindow {
   QPushButton* stop_session_;
   RunFigureInput session_input_;
   int session_points_ = 0;  // points the running session acquired (zero readings included)
+  units::LabUnits lab_units_;
 };
 
 }  // namespace tl::ui

@@ -76,7 +76,6 @@ void MainWindow::build_panes() {
 
   QWidget* acquisition = build_acquisition_pane();
   run_view_ = new RunView(RunView::Layout::PlotsAboveTable);
-  run_view_->set_units(options_.units);
   auto* run_box = new QGroupBox("Current run");
   auto* run_layout = new QVBoxLayout(run_box);
   run_layout->addWidget(run_view_);
@@ -88,7 +87,6 @@ void MainWindow::build_panes() {
   tunnel_split->setStretchFactor(1, 3);
 
   browser_ = new DatabaseBrowser();
-  browser_->run_view()->set_units(options_.units);
   tabs_ = new QTabWidget();
   tabs_->addTab(tunnel_split, "Tunnel");
   tabs_->addTab(browser_, "Database");

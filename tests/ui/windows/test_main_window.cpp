@@ -99,9 +99,10 @@ TEST_F(MainWindowTest, PointTableShowsSpeedsInTheLabsUnitAndSaysWhichUnit) {
   EXPECT_EQ(m->headerData(PointTableModel::Speed, Qt::Horizontal).toString(), "U (ft/s)");
   EXPECT_EQ(m->index(0, PointTableModel::Speed).data().toString(), "16.40");
 
-  MainWindow::Options o{db_, "mock", mock_factory(false)};
-  o.units.speed = *units::find_unit(units::Quantity::Speed, "m/s");
-  MainWindow si(o);
+  MainWindow si({db_, "mock", mock_factory(false)});
+  units::LabUnits lab;
+  lab.speed = *units::find_unit(units::Quantity::Speed, "m/s");
+  si.set_lab_units(lab);
   si.browser()->select_run(fixture_.run);
   const PointTableModel* s = si.browser()->run_view()->model();
   EXPECT_EQ(s->headerData(PointTableModel::Speed, Qt::Horizontal).toString(), "U (m/s)");
