@@ -85,8 +85,8 @@ std::string mock_state_text(const AcquireArgs& a, const tl::units::LabUnits& lab
     text.append("; true load");
     for (std::size_t i = 0; i < 6; ++i) {
       const tl::units::Unit& u = lab.load_component(static_cast<int>(i));
-      text.append(" ").append(tl::kLoadNames[i]).append(" ").append(
-          tl::format_in(u.in_si(a.load[i]), u));
+      text.append(" ").append(tl::kLoadNames[i]).append(" ");
+      text.append(tl::format_in(u.in_si(a.load[i]), u));
     }
   }
   return text;

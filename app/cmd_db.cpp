@@ -169,8 +169,9 @@ void points(const std::string& file, long long run_id, const tl::units::LabUnits
     const double nan = std::nan("");
     std::cout << format(
         "%5d  %-16s  %8s  %7s  %11s  %7s  %9s  %9s  %9s  %9s  %5s  %8d  %s\n", p.number,
-        std::string(db::to_string(p.kind)).c_str(), number(lab.speed.from_si(p.speed_mps), 4).c_str(),
-        number(p.rpm, 0).c_str(), number(lab.length.from_si(p.height_m), 4).c_str(),
+        std::string(db::to_string(p.kind)).c_str(),
+        number(lab.speed.from_si(p.speed_mps), 4).c_str(), number(p.rpm, 0).c_str(),
+        number(lab.length.from_si(p.height_m), 4).c_str(),
         number(p.pitch_rad * 180 / std::numbers::pi, 2).c_str(),
         number(p.gap_over_d, 4).c_str(), number(r ? r->cs : nan, 5).c_str(),
         number(r ? r->u_cs : nan, 5).c_str(), number(r ? r->cm : nan, 5).c_str(),

@@ -7,6 +7,7 @@
 
 #include "app/command.hpp"
 #include "app/help_text.hpp"
+#include "app/unit_options.hpp"
 #include "common/error.hpp"
 
 #include "db/reader.hpp"
@@ -30,6 +31,7 @@ struct PlotOptions {
   double coverage = 2.0;
   double width_mm = 160.0, height_mm = 115.0;
   int dpi = 300;
+  tl::app::UnitArgs units;
 };
 
 // The figures of one run, with the file stem of each.
@@ -39,6 +41,7 @@ std::vector<std::pair<std::string, tl::ui::CoefficientFigure>> run_plots(tl::db:
   if (!o.panels.empty()) panels = tl::model::parse_panel_count(o.panels);
   tl::ui::RunSource src = tl::ui::read_run(reader, o.run, panels);
   src.input.coverage_factor = o.coverage;
+  src.input.speed_unit = o.units.resolve().speed;  // a legend of several speeds names them
   for (const auto& m : src.messages) std::cerr << "tunnellab plot: " << m << '\n';
   std::vector<std::pair<std::string, tl::ui::CoefficientFigure>> out;
   for (auto& f : tl::ui::run_figures(src.input)) {  // InputError when the run has no points
@@ -100,7 +103,9 @@ void add_plot_command(CLI::App& top) {
   tl::app::set_help(
       *cmd, {"One figure per coefficient and pitch angle: the measured points with error bars "
              "beside the potential-flow prediction, like the thesis's Figures 5.7-5.20; or a "
-             "study's predictions (tunnellab study). Prints the files it wrote.",
+             "study's predictions (tunnellab study). Prints the files it wrote. A run measured "
+             "at several speeds has a series per speed, its legend naming U in the speed unit. " +
+                 tl::app::units_note(true),
              {{"tunnellab plot --db lab.tldb --run 3 --out plots",
                "run 3's figures as PNG and SVG in plots/"},
               {"tunnellab plot --db lab.tldb --study examples/studies/small.toml --out plots",
@@ -149,6 +154,7 @@ void add_plot_command(CLI::App& top) {
       ->type_name("MM")
       ->check(CLI::Range(30.0, 1000.0).description("30 to 1000"))
       ->capture_default_str();
+  tl::app::add_unit_options(*cmd, opts->units, {tl::units::Quantity::Speed});
   cmd->add_option("--dpi", opts->dpi, "resolution of the PNG files")
       ->type_name("DPI")
       ->check(CLI::Range(50, 1200).description("50 to 1200"))

@@ -16,6 +16,7 @@ inline constexpr double kInch = 0.0254;               // m
 inline constexpr double kFoot = 0.3048;               // m
 inline constexpr double kPound = 4.4482216152605;     // N (pound-force)
 inline constexpr double kPoundInch = kPound * kInch;  // N·m
+inline constexpr double kPoundFoot = kPound * kFoot;  // N·m
 inline constexpr double kSlug = 14.593902937206;      // kg
 inline constexpr double kSlugPerCubicFoot = kSlug / (kFoot * kFoot * kFoot);  // kg/m³
 inline constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;  // rad per degree
@@ -45,7 +46,7 @@ struct Spelling {
 };
 
 // Every unit the program reads, with the spellings a keyboard allows ("N*m", "N m" for N·m;
-// "lb" as the thesis writes pound-force). The first spelling of each unit is its canonical one.
+// "lb" as the thesis writes pound-force); a unit is shown by its canonical spelling.
 inline constexpr std::array<Spelling, 29> kSpellings = {{
     {Quantity::Speed, "ft/s", "ft/s", kFoot},
     {Quantity::Speed, "m/s", "m/s", 1.0},
@@ -65,12 +66,12 @@ inline constexpr std::array<Spelling, 29> kSpellings = {{
     {Quantity::Moment, "lb·in", "lbf·in", kPoundInch},
     {Quantity::Moment, "lb*in", "lbf·in", kPoundInch},
     {Quantity::Moment, "lb in", "lbf·in", kPoundInch},
-    {Quantity::Moment, "lbf·ft", "lbf·ft", kPound * kFoot},
-    {Quantity::Moment, "lbf*ft", "lbf·ft", kPound * kFoot},
-    {Quantity::Moment, "lbf ft", "lbf·ft", kPound * kFoot},
-    {Quantity::Moment, "lb·ft", "lbf·ft", kPound * kFoot},
-    {Quantity::Moment, "lb*ft", "lbf·ft", kPound * kFoot},
-    {Quantity::Moment, "lb ft", "lbf·ft", kPound * kFoot},
+    {Quantity::Moment, "lbf·ft", "lbf·ft", kPoundFoot},
+    {Quantity::Moment, "lbf*ft", "lbf·ft", kPoundFoot},
+    {Quantity::Moment, "lbf ft", "lbf·ft", kPoundFoot},
+    {Quantity::Moment, "lb·ft", "lbf·ft", kPoundFoot},
+    {Quantity::Moment, "lb*ft", "lbf·ft", kPoundFoot},
+    {Quantity::Moment, "lb ft", "lbf·ft", kPoundFoot},
     {Quantity::Length, "m", "m", 1.0},
     {Quantity::Length, "in", "in", kInch},
     {Quantity::Length, "ft", "ft", kFoot},
@@ -133,10 +134,10 @@ inline std::optional<double> length_unit(std::string_view name) {
 // The units a lab reads and writes: chosen once in the rig file (speed_unit, force_unit,
 // moment_unit, length_unit), overridden per command. Defaults are the thesis's tunnel.
 struct LabUnits {
-  Unit speed{"ft/s", kFoot};
-  Unit force{"lbf", kPound};
-  Unit moment{"lbf·in", kPoundInch};
-  Unit length{"in", kInch};
+  Unit speed = *find_unit(Quantity::Speed, "ft/s");
+  Unit force = *find_unit(Quantity::Force, "lbf");
+  Unit moment = *find_unit(Quantity::Moment, "lbf·in");
+  Unit length = *find_unit(Quantity::Length, "in");
 
   const Unit& of(Quantity q) const {
     switch (q) {

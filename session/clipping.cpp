@@ -65,7 +65,8 @@ std::string clipping_stop_reason(const ClipWatch& watch, const ClipContext& c) {
   const units::Unit& l = c.units.length;
   auto length = [&l](double m) { return format_significant(l.from_si(m), 3) + " " + l.name; };
   text.append(". The model (" + c.vehicle + ", " + length(c.length_m) + " long, " +
-              length(c.diameter_m) + " across) is too large for this rig's balance at this speed: use a model of the "
+              length(c.diameter_m) +
+              " across) is too large for this rig's balance at this speed: use a model of the "
               "rig's size (e.g. a scale model), a lower speed, or a balance for these loads. The "
               "points taken are stored, marked clipped, without uncertainty");
   return text;

@@ -19,7 +19,8 @@ units::LabUnits with_options(units::LabUnits base, const UnitOptions& o) {
 }
 
 units::LabUnits command_units(const std::filesystem::path& rig_file, const UnitOptions& options) {
-  const units::LabUnits base = rig_file.empty() ? units::LabUnits{} : load_rig_file(rig_file).rig.units;
+  const units::LabUnits base =
+      rig_file.empty() ? units::LabUnits{} : load_rig_file(rig_file).rig.units;
   return with_options(base, options);
 }
 

@@ -25,8 +25,8 @@ std::optional<std::string> TunnelRequests::model(double wall_height, double pitc
   height_ = wall_height;
   pitch_ = pitch;
   if (!present) return "remove the model; set the shaft flush with the wall";
-  return "set the model at " + format_in(wall_height, rig_.units.length) + " wall-to-axis height, pitch " +
-         format_fixed(pitch * 180 / M_PI, 1) + " deg";
+  return "set the model at " + format_in(wall_height, rig_.units.length) +
+         " wall-to-axis height, pitch " + format_fixed(pitch * 180 / M_PI, 1) + " deg";
 }
 
 MockTunnelControl::MockTunnelControl(daq::MockTunnel& mock, const RigConfig& rig,

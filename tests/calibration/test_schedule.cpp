@@ -37,6 +37,36 @@ TEST(Schedule, AppliedLoadIsTheWeightAlongTheLineAndItsMomentAboutTheCentre) {
   EXPECT_EQ(applied_load({"c", {0, 1, 0}, {6, 0, 0}, {}, {}}, 5.0), expected);
 }
 
+// A schedule that states its units is read in them whatever the lab's; one that states none
+// (or only its force) takes the rest from the lab's: 10 N at 0.2 m is then 2 N·m, where the
+// thesis's default would read 10 lb at 0.2 in.
+TEST(Schedule, UnitsItDoesNotStateAreTheLabsAndTheOnesItStatesAreKept) {
+  const std::string sequence =
+      "[[sequence]]\nname = \"1\"\ndirection = [1, 0, 0]\narm = [0, 0, 0.2]\nweights = [10]\n";
+  const LoadUnits si = lab_load_units(
+      {units::LabUnits{}.speed, *units::find_unit(units::Quantity::Force, "N"),
+       *units::find_unit(units::Quantity::Moment, "N m"), units::LabUnits{}.length});
+  EXPECT_EQ(si.force, "N");
+  EXPECT_EQ(si.length, "m");
+  const Schedule bare = parse_schedule(sequence, "s.toml", si);
+  EXPECT_EQ(bare.units.component_unit(4), "N·m");
+  EXPECT_DOUBLE_EQ(bare.units.load_to_si()(4), 1.0);
+  const Schedule lb = parse_schedule("[units]\nforce = \"lb\"\n" + sequence, "s.toml", si);
+  EXPECT_EQ(lb.units.force, "lb");   // stated: kept
+  EXPECT_EQ(lb.units.length, "m");   // not stated: the lab's
+  EXPECT_DOUBLE_EQ(lb.units.load_to_si()(0), 4.4482216152605);
+  EXPECT_EQ(parse_schedule(sequence, "s.toml").units.force, "lb");  // no lab: the thesis's
+  // A lab whose moment is not its force times a length cannot say what a bare file means.
+  units::LabUnits mixed;
+  mixed.force = *units::find_unit(units::Quantity::Force, "N");
+  try {
+    lab_load_units(mixed);  // N with lbf·in
+    FAIL() << "N with lbf·in accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("lbf·in is not its force unit N times a length"));
+  }
+}
+
 TEST(Schedule, Table52ExampleHasTheNineSequencesOfTheThesis) {
   const Schedule s = load_schedule(kExamples + "table-5.2.toml");
   ASSERT_EQ(s.sequences.size(), 9u);

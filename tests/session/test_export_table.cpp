@@ -103,8 +103,8 @@ TEST_F(Exported, TheLabsUnitsNameTheSpeedColumnAndTheSidecar) {
   std::ostringstream json;
   write_json(table, si, json);
   const auto j = nlohmann::json::parse(json.str());
-  EXPECT_EQ(j["units"], nlohmann::json({{"speed", "m/s"}, {"force", "N"}, {"moment", "N·m"},
-                                        {"length", "m"}}));
+  EXPECT_EQ(j["units"],
+            nlohmann::json({{"speed", "m/s"}, {"force", "N"}, {"moment", "N·m"}, {"length", "m"}}));
   const double stored = table.rows[0].speed_mps;
   EXPECT_EQ(j["rows"][0]["speed_m_s"].get<double>(), stored);
   bool named = false;

@@ -96,7 +96,10 @@ std::vector<RunFigure> run_figures(const RunFigureInput& input) {
       for (const auto& [speed10, pts] : by_speed) {
         MeasuredSeries s;
         s.label = "measured, run " + std::to_string(input.run_id);
-        if (by_speed.size() > 1) s.label += ", U = " + format_significant(speed10 / 10.0) + " m/s";
+        if (by_speed.size() > 1)
+          s.label +=
+              ", U = " + format_significant(input.speed_unit.from_si(pts.front().speed_mps), 3) +
+              " " + input.speed_unit.name;
         for (const auto& p : pts) {
           const MeasuredPoint m = c == Coefficient::Cs ? MeasuredPoint{p.gap_over_d, p.cs, p.u_cs}
                                                        : MeasuredPoint{p.gap_over_d, p.cm, p.u_cm};

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/units.hpp"
 #include "ui/figures/coefficient_figure.hpp"
 
 namespace tl::ui {
@@ -48,7 +49,8 @@ struct RunFigureInput {
   std::string prediction_label = "potential flow (BIEM)";
   std::vector<RunPoint> points;
   std::vector<RunPrediction> predictions;
-  double coverage_factor = 2.0;  // error bars ±k·u
+  double coverage_factor = 2.0;                      // error bars ±k·u
+  units::Unit speed_unit = units::LabUnits{}.speed;  // the lab's: a legend's "U = 20 ft/s"
 };
 
 enum class Coefficient { Cs, Cm };

@@ -74,7 +74,10 @@ RunView::~RunView() = default;
 
 QString RunView::message() const { return message_->text(); }
 
-void RunView::set_units(const units::LabUnits& lab) { model_->set_units(lab); }
+void RunView::set_units(const units::LabUnits& lab) {
+  model_->set_units(lab);
+  redraw();
+}
 
 void RunView::clear() {
   timer_->stop();
@@ -95,8 +98,9 @@ void RunView::show_input(const RunFigureInput& input) {
   input_ = input;
   model_->set_rows(point_rows(input_));
   reductions_.clear();
-  budget_->show_reason("A point's uncertainty budget is shown for a run read from the database "
-                       "(the Database tab).");
+  budget_->show_reason(
+      "A point's uncertainty budget is shown for a run read from the database "
+      "(the Database tab).");
   redraw();
   message_->setText(QString("Run %1: %2 points.").arg(input_.run_id).arg(input_.points.size()));
 }
@@ -130,8 +134,9 @@ void RunView::show_run(const std::filesystem::path& database, db::Id run_id, int
                        .arg(QString::fromStdString(std::string(db::to_string(run_->status))))
                        .arg(input_.points.size());
     if (run_->kind != db::RunKind::Measurement)
-      text = QString("Run %1 is a %2 session (%3): its %4 readings are stored as they were taken "
-                     "('tunnellab db points' lists them); it has no coefficients to plot.")
+      text = QString(
+                 "Run %1 is a %2 session (%3): its %4 readings are stored as they were taken "
+                 "('tunnellab db points' lists them); it has no coefficients to plot.")
                  .arg(run_id)
                  .arg(QString::fromStdString(std::string(db::to_string(run_->kind))))
                  .arg(QString::fromStdString(std::string(db::to_string(run_->status))))
@@ -200,6 +205,7 @@ void RunView::show_budget_of_row(int row) {
 }
 
 void RunView::redraw() {
+  input_.speed_unit = model_->units().speed;  // the plots' legends speak the table's unit
   // On screen the axis titles stay short (the definitions are in the tooltips) so that they fit
   // a plot a few centimetres high.
   auto compact = [&](Coefficient c) {

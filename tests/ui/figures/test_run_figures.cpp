@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <set>
 
 #include "common/error.hpp"
@@ -93,8 +92,11 @@ TEST(RunFigures, SeparateSpeedsIntoSeries) {
                {3, 0.0, 0.6, 6.04, 0.3, 0.01, 0, 0}};
   const auto figs = run_figures(in);
   ASSERT_EQ(figs[0].figure.measured.size(), 2u);
-  EXPECT_EQ(figs[0].figure.measured[0].label, "measured, run 1, U = 3 m/s");
+  // The label is in the lab's unit: 3 m/s is 9.84 ft/s by default (3/0.3048 = 9.8425).
+  EXPECT_EQ(figs[0].figure.measured[0].label, "measured, run 1, U = 9.84 ft/s");
   EXPECT_EQ(figs[0].figure.measured[1].points.size(), 2u);  // 6.0 and 6.04 are one setting
+  in.speed_unit = *units::find_unit(units::Quantity::Speed, "m/s");
+  EXPECT_EQ(run_figures(in)[0].figure.measured[0].label, "measured, run 1, U = 3 m/s");
 }
 
 TEST(RunFigures, TitleLikeTheThesisAndMarkSimulatedData) {
