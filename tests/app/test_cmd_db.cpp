@@ -72,9 +72,16 @@ TEST(CmdDb, RunsAndPointsPrintReadableTables) {
   EXPECT_THAT(out.out, HasSubstr("A. Student"));
   out = tunnellab("db points --db " + file.string() + " --run 1");
   EXPECT_EQ(out.status, 0) << out.out;
-  // Point 3: U = 0.3 + 1/3, Cs = -0.1 * 3 / 3 = -0.1, as make_point/make_reduction define.
-  EXPECT_THAT(out.out, HasSubstr("0.6333"));
+  // Point 3: U = 0.3 + 1/3 m/s, Cs = -0.1 * 3 / 3 = -0.1, as make_point/make_reduction define;
+  // shown in ft/s without a rig file (0.6333 / 0.3048 = 2.0779), in m/s when asked.
+  EXPECT_THAT(out.out, HasSubstr("U [ft/s]"));
+  EXPECT_THAT(out.out, HasSubstr("2.0779"));
   EXPECT_THAT(out.out, HasSubstr("-0.10000"));
+  out = tunnellab("db points --db " + file.string() + " --run 1 --speed-unit m/s --length-unit m");
+  EXPECT_EQ(out.status, 0) << out.out;
+  EXPECT_THAT(out.out, HasSubstr("U [m/s]"));
+  EXPECT_THAT(out.out, HasSubstr("height [m]"));
+  EXPECT_THAT(out.out, HasSubstr("0.6333"));
   out = tunnellab("db points --db " + file.string() + " --run 7");
   EXPECT_EQ(out.status, 2) << out.out;
   EXPECT_THAT(out.out, HasSubstr("there is no run 7"));

@@ -136,7 +136,7 @@ TEST(Schedule, BadFilesAreRefusedWithLineAndField) {
           "[[sequence]]\nname = \"a\"\ndirection = [1, 0, 0]\narm = [0, 0, 0]\nweights = [-1]\n"),
       HasSubstr("weights must be positive"));
   EXPECT_THAT(parse_error("[units]\nforce = \"kip\"\n[[sequence]]\n"),
-              HasSubstr("'kip' is not one of"));
+              HasSubstr("unknown force unit 'kip' (expected N or lbf)"));
   EXPECT_THAT(parse_error("[[sequence]\n"), HasSubstr("s.toml:1"));
   EXPECT_THAT(parse_error("# nothing yet\n"), HasSubstr("no [[sequence]] tables"));
   EXPECT_THAT(parse_error("[[sequence]]\nname = \"a\"\ndirection = [1, 0, 0]\narm = [0, 0, 0]\n"
