@@ -30,10 +30,11 @@ echo 'speed = 6.096' >> si_run.toml
 grep -qE "^\[6/6\] U 7.32 m/s  Z-force error -?[0-9.]+ N$" tare.txt || fail "the tare's lines are not in m/s and N: $(cat tare.txt)"
 grep -q " N (U in m/s), rms residual .* N$" tare.txt || fail "the tare's fit is not in N and m/s: $(tail -1 tare.txt)"
 grep -q "ft/s" tare.txt && fail "the SI tare still speaks ft/s: $(grep ft/s tare.txt)"
+# The notebook is SI whatever the rig: the ft/s sessions below continue from its calibration.
+cp si.db ft.db
 "$TL" record si_run.toml --db si.db > run.txt 2>&1 || fail "SI run: $(tail -3 run.txt)"
 grep -q "U 6.10 m/s" run.txt || fail "the run's lines are not in m/s: $(cat run.txt)"
 # The same run from the ft/s rig: its 20 ft/s and the SI rig's 6.096 m/s are one stored speed.
-"$TL" record calibration.toml --db ft.db --quiet > /dev/null 2>&1 || fail "ft/s calibration"
 "$TL" record tare.toml --db ft.db > tare_ft.txt 2>&1 || fail "ft/s tare"
 grep -qE "^\[6/6\] U 24.00 ft/s  Z-force error -?[0-9.]+ lbf$" tare_ft.txt || fail "the ft/s tare's lines: $(cat tare_ft.txt)"
 grep -q " lbf (U in ft/s), rms residual .* lbf$" tare_ft.txt || fail "the ft/s tare's fit: $(tail -1 tare_ft.txt)"
