@@ -26,6 +26,7 @@ std::vector<std::pair<std::string, tl::ui::CoefficientFigure>> run_plots(tl::db:
   if (!o.panels.empty()) panels = tl::model::parse_panel_count(o.panels);
   tl::ui::RunSource src = tl::ui::read_run(reader, o.run, panels);
   src.input.coverage_factor = o.coverage;
+  src.input.speed_unit = o.units.resolve().speed;  // a legend of several speeds names them
   for (const auto& m : src.messages) std::cerr << "tunnellab plot: " << m << '\n';
   std::vector<std::pair<std::string, tl::ui::CoefficientFigure>> out;
   for (auto& f : tl::ui::run_figures(src.input)) {  // InputError when the run has no points

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "app/unit_options.hpp"
+
 namespace tl::app {
 
 struct PlotOptions {
@@ -18,6 +20,7 @@ struct PlotOptions {
   double coverage = 2.0;
   double width_mm = 160.0, height_mm = 115.0;
   int dpi = 300;
+  UnitArgs units;
 };
 
 // Draws and writes the figures. In tunnellab it hands the command over to tunnellab-plot

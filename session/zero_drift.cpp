@@ -23,7 +23,11 @@ std::string signed_number(double v) {
 
 std::string volts_text(double v) { return signed_number(v).append(" V"); }
 
-std::string load_text(double v, int k) { return signed_number(v).append(k < 3 ? " N" : " N·m"); }
+// A drift in load units: the lab's force unit for Fx..Fz, its moment unit for Mx..Mz.
+std::string load_text(double si, int k, const units::LabUnits& lab) {
+  const units::Unit& unit = k < 3 ? lab.force : lab.moment;
+  return signed_number(unit.from_si(si)).append(" ").append(unit.name);
+}
 
 // Two significant digits, never an exponent (a cell that carried almost nothing: "1300 %").
 std::string percent(double fraction) {
@@ -84,7 +88,7 @@ ZeroDrift zero_drift(const calibration::ZeroReading& opening,
   return d;
 }
 
-std::string drift_text(const ZeroDrift& d) {
+std::string drift_text(const ZeroDrift& d, const units::LabUnits& lab) {
   std::string text = "zero drift over " + format_fixed(d.seconds, 1) +
                      " s (closing − opening zero reading):";
   for (int k = 0; k < 6; ++k) {
@@ -96,7 +100,7 @@ std::string drift_text(const ZeroDrift& d) {
     for (int k = 0; k < 6; ++k) {
       text.append(k ? ", " : " ");
       text.append(kLoadNames[static_cast<std::size_t>(k)]).append(" ");
-      text.append(load_text((*d.loads)(k), k));
+      text.append(load_text((*d.loads)(k), k, lab));
     }
   }
   const int w = worst_cell(d);
@@ -149,13 +153,13 @@ std::optional<ZeroDrift> stored_drift(const ZeroPair& pair, const Matrix6* C,
 }
 
 std::vector<std::string> drift_lines(const std::vector<db::PointRecord>& run_points,
-                                     const Matrix6* C) {
+                                     const Matrix6* C, const units::LabUnits& lab) {
   std::vector<std::string> lines;
   for (const ZeroPair& pair : zero_pairs(run_points)) {
     const std::string opening = "zero reading " + std::to_string(pair.opening.number);
     if (auto d = stored_drift(pair, C, rig_defaults::kZeroDriftWarning))
       lines.push_back(opening + ", closed by zero reading " + std::to_string(pair.closing->number) +
-                      ": " + drift_text(*d));
+                      ": " + drift_text(*d, lab));
     else if (!pair.points.empty())
       lines.push_back(opening + " has no closing zero reading (the run stopped before it, or was "
                                 "recorded before there were any): the drift of its " +

@@ -2,6 +2,8 @@
 // per load cell in volts, as loads through C, as a fraction of the signal, and when to warn.
 #pragma once
 
+#include "common/units.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,7 +41,7 @@ ZeroDrift zero_drift(const calibration::ZeroReading& opening,
 
 // For the operator: "zero drift over 41.0 s (closing − opening zero reading): l1 … V; …; largest
 // beside its signal: l4, 3.2 % of 0.0066 V".
-std::string drift_text(const ZeroDrift& drift);
+std::string drift_text(const ZeroDrift& drift, const units::LabUnits& lab);
 // The warning, naming the cells and the threshold; empty when none is warned of.
 std::string drift_warning(const ZeroDrift& drift);
 
@@ -61,6 +63,6 @@ std::optional<ZeroDrift> stored_drift(const ZeroPair& pair, const Matrix6* C,
 // no closing reading ("zero reading 3 has no closing zero reading: ..."). Zero readings are
 // numbered among the run's zero readings, as `db points` numbers them.
 std::vector<std::string> drift_lines(const std::vector<db::PointRecord>& run_points,
-                                     const Matrix6* C);
+                                     const Matrix6* C, const units::LabUnits& lab);
 
 }  // namespace tl::session

@@ -188,7 +188,7 @@ TEST_F(ZeroDriftSession, ARunsPositionsAreClosedAndTheirPointsCorrected) {
   // between its two readings, within 1 mV (about seven standard errors of the difference).
   std::ostringstream meta;
   session::write_csv_sidecar(session::export_table(store.database().path(), drifted.id),
-                             session::SpeedUnit{}, meta);
+                             units::LabUnits{}, meta);
   const auto zeros = nlohmann::json::parse(meta.str())["provenance"]["runs"][0]["zero_drift"];
   ASSERT_EQ(zeros.size(), 2u);
   for (const auto& z : zeros) {
@@ -217,12 +217,12 @@ TEST_F(ZeroDriftSession, ARunStoppedBeforeItsClosingZeroHasNoneAndSaysSo) {
   EXPECT_THAT(out.summary, HasSubstr("1 point without a closing zero reading"));
   const auto points = store.points(out.id, false);
   for (const auto& p : points) EXPECT_FALSE(p.closes_zero_id) << "no closing zero is invented";
-  const auto lines = session::drift_lines(points, nullptr);
+  const auto lines = session::drift_lines(points, nullptr, units::LabUnits{});
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_THAT(lines[0], HasSubstr("zero reading 1 has no closing zero reading"));
   std::ostringstream meta;
   session::write_csv_sidecar(session::export_table(store.database().path(), out.id),
-                             session::SpeedUnit{}, meta);
+                             units::LabUnits{}, meta);
   EXPECT_TRUE(nlohmann::json::parse(meta.str())["provenance"]["runs"][0]["zero_drift"][0]
                   ["closing_zero_reading"]
                       .is_null());

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "common/units.hpp"
 #include "daq/point.hpp"
 #include "ui/windows/device_bar.hpp"
 #include "ui/figures/run_figures.hpp"
@@ -44,6 +45,9 @@ class MainWindow : public QMainWindow {
   SessionRunner* session_runner() const { return session_; }
   QTabWidget* tabs() const { return tabs_; }
   QString banner_text() const;
+  // The lab's units (tunnellab-gui --rig): the point tables show speeds in them; a session's
+  // run is shown in its own script's rig's units while it runs.
+  void set_lab_units(const units::LabUnits& lab);
 
  public slots:
   void take_point();
@@ -96,6 +100,7 @@ class MainWindow : public QMainWindow {
   QPushButton* stop_session_;
   RunFigureInput session_input_;
   int session_points_ = 0;  // points the running session acquired (zero readings included)
+  units::LabUnits lab_units_;
 };
 
 }  // namespace tl::ui
