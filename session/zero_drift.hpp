@@ -29,8 +29,8 @@ struct ZeroDrift {
 
   // |drift| / signal of cell k (infinite for a cell that carried nothing).
   double fraction(int k) const;
-  // Warned of: beyond warn_fraction of its signal and resolved, more than twice its standard
-  // uncertainty (a drift within the two readings' own scatter is not established).
+  // Warned of: beyond warn_fraction of its signal and resolved, more than three times its
+  // standard uncertainty (zero_drift.cpp says why three: six cells at every position).
   bool warned(int k) const;
   bool any_warned() const;
 };

@@ -240,4 +240,28 @@ TEST_F(ZeroDriftSession, ARunStoppedBeforeItsClosingZeroHasNoneAndSaysSo) {
   EXPECT_TRUE(bounded);
 }
 
+TEST(ZeroDrift, IsWarnedOfOnlyWhenBeyondItsFractionAndThreeTimesItsUncertainty) {
+  // One cell, l2: a signal of 10 mV and a 1 % threshold, so any drift above 0.1 mV is beyond
+  // the fraction; the readings' scatter gives the difference u = 0.16 mV (σ 2.5 mV over 500
+  // scans, twice). At 2.5u, beyond the fraction but within what six cells' noise gives at some
+  // position in four, it is not warned of; at 3.5u it is; a resolved drift below the fraction
+  // is not either.
+  calibration::ZeroReading opening, closing;
+  const double sem = 2.5e-3 / std::sqrt(500.0);
+  opening.sem = closing.sem = Load6::Constant(sem);
+  const double u = std::hypot(sem, sem);
+  const std::vector<Load6> readings{Load6::Constant(0.010)};
+  auto drift_of = [&](double volts) {
+    closing.volts = Load6::Zero();
+    closing.volts(1) = volts;
+    return session::zero_drift(opening, closing, 10.0, readings, nullptr, 0.01);
+  };
+  EXPECT_FALSE(drift_of(2.5 * u).warned(1));
+  EXPECT_TRUE(drift_of(3.5 * u).warned(1));
+  EXPECT_FALSE(drift_of(3.5 * u).warned(0));  // the cells that did not drift
+  const std::vector<Load6> strong{Load6::Constant(1.0)};  // 1 V: 3.5u is 0.06 % of it
+  closing.volts(1) = 3.5 * u;
+  EXPECT_FALSE(session::zero_drift(opening, closing, 10.0, strong, nullptr, 0.01).warned(1));
+}
+
 }  // namespace
