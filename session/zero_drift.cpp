@@ -66,8 +66,9 @@ double ZeroDrift::fraction(int k) const {
 
 // Three standard uncertainties, not two: six cells are tested at every position, and at 2u a
 // balance that does not drift at all is warned of by its noise alone at about a quarter of the
-// positions (1 − 0.954⁶; the demo's mock, drifting 20 µV in 10 s beside 160 µV of scatter in the
-// difference, warned at 2 of its first 4). At 3u that is 1.6 % of the positions.
+// positions (1 − 0.954⁶; the demo's mock drifts 20 µV in 10 s, beside a difference whose u is
+// about 160 µV, σ 2.5 mV over 500 scans in each reading, and it warned at 3 of the run's 21
+// positions). At 3u that is 1.6 % of the positions.
 bool ZeroDrift::warned(int k) const {
   return fraction(k) > warn_fraction && std::abs(volts(k)) > 3.0 * u_volts(k);
 }
