@@ -3,11 +3,9 @@
 
 #include <unistd.h>
 
-#include <filesystem>
 #include <string>
-#include <vector>
 
-#include "app/command.hpp"
+#include "app/exec_sibling.hpp"
 #include "study/study_run.hpp"
 
 namespace tl::app {
@@ -18,17 +16,9 @@ namespace tl::app {
 // study then runs here, or refuses a many-rank launch: study::run_study_request).
 inline void exec_mpi_runner_if_launched() {
   if (study::distributed_runner_installed() || !study::launched_by_mpi()) return;
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return;
-  const std::string runner = (self.parent_path() / "tunnellab-mpi").string();
-  if (access(runner.c_str(), X_OK) != 0) return;
-  std::vector<std::string> args = command_line_arguments();
-  args.at(0) = runner;
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  execv(runner.c_str(), argv.data());  // returns only on failure: then run here
+  const std::string runner = sibling_program("tunnellab-mpi");
+  if (runner.empty() || access(runner.c_str(), X_OK) != 0) return;
+  exec_with_same_arguments(runner);  // returns only on failure: then run here
 }
 
 }  // namespace tl::app

@@ -67,7 +67,7 @@ model::MeshForCount Predictor::meshes_at(double gap_over_d, double pitch) const 
   model::Placement at;
   at.gap_over_d = gap_over_d;
   at.pitch = pitch;
-  return [meshes = meshes_, at](model::PanelCount c) { return meshes(c, at); };
+  return [this, at](model::PanelCount c) { return meshes_(c, at); };
 }
 
 model::AccuracyChoice Predictor::mesh_for_accuracy(double accuracy, double gap_over_d, double pitch,

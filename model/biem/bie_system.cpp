@@ -161,13 +161,6 @@ MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const
   const auto ne = static_cast<Eigen::Index>(map.even_panels.size());
   const auto no = static_cast<Eigen::Index>(map.odd_panels.size());
   MirroredBlocks b;
-  if (part == BlockPart::images && images.empty()) {
-    b.even_matrix.setZero(ne, ne);
-    b.even_source.setZero(ne, ne);
-    b.odd_matrix.setZero(no, no);
-    b.odd_source.setZero(no, no);
-    return b;
-  }
   resize_in_huge_pages(b.even_matrix, ne, ne);
   resize_in_huge_pages(b.even_source, ne, ne);
   resize_in_huge_pages(b.odd_matrix, no, no);

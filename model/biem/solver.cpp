@@ -57,7 +57,7 @@ class LuThreads {
 };
 
 // 0 · x is 0 for every finite x and NaN for an infinity or a NaN, so the sum is 0 exactly when
-// all are finite: one vectorized pass (Eigen's allFinite() took 5 % of a 4900-panel solve).
+// all are finite: one vectorized pass (Eigen's allFinite() was 4.7 % of bench_biem's profile).
 template <typename Matrix>
 void check_finite(const Matrix& m, const char* what) {
   if ((m.array() * 0.0).sum() != 0.0)
