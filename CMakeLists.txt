@@ -34,9 +34,9 @@ find_package(OpenMP)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenSSL REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 pkg_check_modules(COMEDI IMPORTED_TARGET comedilib)
 # The BIEM's dense LU: LAPACK on OpenBLAS, its OpenMP build (libopenblas-openmp-dev), so that its
 # threads are the same libgomp pool as the assembly's, never two pools competing for the cores.

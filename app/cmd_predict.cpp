@@ -13,6 +13,7 @@
 #include "common/number_format.hpp"
 #include "app/vehicle_options.hpp"
 #include "common/error.hpp"
+#include "model/biem/lapack.hpp"
 #include "model/io/mesh_export.hpp"
 #include "model/geometry/mesh_summary.hpp"
 #include "model/geometry/panelizer.hpp"
@@ -21,7 +22,6 @@
 #include "model/prediction/prediction.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
 #include "model/io/vehicle_file.hpp"
-#include "model/prediction/vehicle_prediction.hpp"
 
 namespace {
 
@@ -91,6 +91,7 @@ std::string with_error(double v, const tl::model::ErrorEstimate& e) {
 
 void run_predict(const PredictCli& o) {
   using namespace tl::model;
+  load_lapack_ahead();  // beside the reading and meshing below
   const Vehicle v = o.vehicle.load();
   const double u = v.unit_to_m;
 

@@ -3,9 +3,11 @@ add_library(tl_common INTERFACE)
 target_include_directories(tl_common INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(tl_common INTERFACE Eigen3::Eigen tomlplusplus::tomlplusplus)
 
-# tl_sha256: the one hash (SHA-256 through OpenSSL), for the database and the calibration files.
+# tl_sha256: the one hash (SHA-256 through Nettle), for the database and the calibration files.
+# Nettle, not OpenSSL's libcrypto: loading libcrypto (21 000 relocations) cost every command
+# about 2 ms of its start-up, Nettle 0.8 ms (empty programs linked with each, perf stat -r 20).
 add_library(tl_sha256 STATIC sha256.cpp)
-target_link_libraries(tl_sha256 PUBLIC tl_common PRIVATE OpenSSL::Crypto)
+target_link_libraries(tl_sha256 PUBLIC tl_common PRIVATE PkgConfig::NETTLE)
 
 # tl_data_paths: where the examples/ tree is found from the executable (installed, or the source
 # tree for a binary in its build tree). The source path is defined for this one file only, so

@@ -6,8 +6,7 @@
 
 namespace tl {
 
-// The SHA-256 of the bytes, as 64 lowercase hex digits (as `sha256sum` prints it). Throws
-// tl::StorageError in the unlikely case that OpenSSL fails: nothing can be stored unchecked.
+// The SHA-256 of the bytes, as 64 lowercase hex digits (as `sha256sum` prints it).
 std::string sha256_hex(std::string_view bytes);
 
 }  // namespace tl

@@ -23,14 +23,15 @@ add_library(tl_model STATIC
   biem/body_block.cpp
   biem/coefficients.cpp
   biem/far_field.cpp
-  biem/matrix_memory.cpp
   biem/images.cpp
   biem/influence.cpp
+  biem/lapack.cpp
   biem/mirror_symmetry.cpp
   biem/openmp_policy.cpp
   biem/pressure_forces.cpp
   biem/solver.cpp
   biem/surface_velocity.cpp
+  biem/system_matrix.cpp
   prediction/accuracy.cpp
   prediction/discretization_error.cpp
   prediction/sweep_error.cpp
@@ -39,10 +40,19 @@ add_library(tl_model STATIC
   prediction/vehicle_prediction.cpp
 )
 target_link_libraries(tl_model PUBLIC tl_common Eigen3::Eigen tomlplusplus::tomlplusplus)
-target_link_libraries(tl_model PRIVATE PkgConfig::OPENBLAS)
+# OpenBLAS is opened at first use (biem/lapack.hpp says why), by the path of its SONAME beside
+# the library pkg-config found: the OpenMP build's, which the package depends on.
+get_filename_component(TL_OPENBLAS_DIR "${pkgcfg_lib_OPENBLAS_openblas}" DIRECTORY)
+set(TL_OPENBLAS_LIBRARY "${TL_OPENBLAS_DIR}/libopenblas.so.0")
+if(NOT EXISTS "${TL_OPENBLAS_LIBRARY}")
+  message(FATAL_ERROR "OpenBLAS's run-time library ${TL_OPENBLAS_LIBRARY} is missing (libopenblas0-openmp)")
+endif()
+set_source_files_properties(biem/lapack.cpp PROPERTIES
+  COMPILE_DEFINITIONS "TL_OPENBLAS_LIBRARY=\"${TL_OPENBLAS_LIBRARY}\"")
+target_link_libraries(tl_model PRIVATE ${CMAKE_DL_LIBS})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(tl_model PUBLIC OpenMP::OpenMP_CXX)
-  # After OpenBLAS and libgomp on every link line, so that its constructor runs before libgomp's
+  # After libgomp on every link line, so that its constructor runs before libgomp's
   # (biem/passive_openmp_wait.cpp says why; the test of `tunnellab` checks the order holds).
   add_library(tl_passive_openmp_wait SHARED biem/passive_openmp_wait.cpp)
   # Nothing calls it, so the linker must be told to keep it (--no-as-needed).

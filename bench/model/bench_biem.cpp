@@ -15,7 +15,7 @@
 
 #include "model/biem/bie_system.hpp"
 #include "model/biem/far_field.hpp"
-#include "model/biem/matrix_memory.hpp"
+#include "model/biem/system_matrix.hpp"
 #include "model/biem/images.hpp"
 #include "model/biem/influence.hpp"
 #include "model/biem/mirror_symmetry.hpp"
@@ -227,18 +227,22 @@ void run_first_touch() {
   for (int round = 0; round < 4; ++round) {
     const bool huge = round % 2 == 1;
     const auto t0 = Clock::now();
-    SystemMatrix a, b;
-    if (huge) {
-      resize_in_huge_pages(a, n, n);
-      resize_in_huge_pages(b, n, n);
-    } else {
+    // Eigen's own matrix takes plain malloc'ed 4 KB pages; SystemMatrix its advised storage.
+    auto touch = [n](auto& a, auto& b) {
       a.resize(n, n);
       b.resize(n, n);
-    }
 #pragma omp parallel for schedule(dynamic, 8)
-    for (Eigen::Index r = 0; r < n; ++r) {
-      a.row(r).setConstant(1.0);
-      b.row(r).setConstant(1.0);
+      for (Eigen::Index r = 0; r < n; ++r) {
+        a.row(r).setConstant(1.0);
+        b.row(r).setConstant(1.0);
+      }
+    };
+    if (huge) {
+      SystemMatrix a, b;
+      touch(a, b);
+    } else {
+      RowMajorMatrixXd a, b;
+      touch(a, b);
     }
     std::printf(" %s %.3f s%s", huge ? "huge" : "4 KB", seconds_since(t0), round == 3 ? "\n" : ",");
   }

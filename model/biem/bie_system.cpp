@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "model/biem/far_field.hpp"
-#include "model/biem/matrix_memory.hpp"
+#include "model/biem/system_matrix.hpp"
 #include "model/biem/openmp_policy.hpp"
 
 namespace tl::model {
@@ -88,7 +88,7 @@ BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::Matr
   const int n = mesh.size();
   const Kernels kernels(mesh, images, options.far_field_ratio);
   BieSystem system;
-  resize_in_huge_pages(system.matrix, n, n);
+  system.matrix.resize(n, n);
   system.rhs.setZero(n, sigma.cols());
   // Rows are independent: each thread owns whole rows (field points).
   const double pairs = static_cast<double>(n) * n * (images.empty() ? 1.0 : 2.0);
@@ -161,10 +161,10 @@ MirroredBlocks mirrored_blocks(const Mesh& mesh, const WallImages& images, const
   const auto ne = static_cast<Eigen::Index>(map.even_panels.size());
   const auto no = static_cast<Eigen::Index>(map.odd_panels.size());
   MirroredBlocks b;
-  resize_in_huge_pages(b.even_matrix, ne, ne);
-  resize_in_huge_pages(b.even_source, ne, ne);
-  resize_in_huge_pages(b.odd_matrix, no, no);
-  resize_in_huge_pages(b.odd_source, no, no);
+  b.even_matrix.resize(ne, ne);
+  b.even_source.resize(ne, ne);
+  b.odd_matrix.resize(no, no);
+  b.odd_source.resize(no, no);
   fold_rows(mesh, images, map, part, options,
             [&](int r, const Eigen::RowVectorXd& em, const Eigen::RowVectorXd& es, int o,
                 const Eigen::RowVectorXd& om, const Eigen::RowVectorXd& os) {
@@ -190,8 +190,8 @@ MirroredBieSystem assemble_mirrored(const Mesh& mesh, const WallImages& images,
     s.odd.rhs.setZero(no, sigma.odd.cols());
     return s;
   }
-  resize_in_huge_pages(s.even.matrix, ne, ne);
-  resize_in_huge_pages(s.odd.matrix, no, no);
+  s.even.matrix.resize(ne, ne);
+  s.odd.matrix.resize(no, no);
   s.even.rhs.resize(ne, sigma.even.cols());
   s.odd.rhs.resize(no, sigma.odd.cols());
   fold_rows(mesh, images, map, part, options,

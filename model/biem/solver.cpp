@@ -7,26 +7,13 @@
 #include <vector>
 
 #include "common/error.hpp"
-#include "model/biem/matrix_memory.hpp"
+#include "model/biem/lapack.hpp"
+#include "model/biem/system_matrix.hpp"
 #include "model/biem/openmp_policy.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
 #endif
-
-// LAPACK (OpenBLAS on Debian): LU with partial pivoting, its solve, and the 1-norm condition
-// estimate of the factorized matrix (Fortran calling convention).
-extern "C" {
-void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
-void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda,
-             const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_len);
-void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
-            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
-            const double* beta, double* c, const int* ldc, std::size_t transa_len,
-            std::size_t transb_len);
-void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
-             double* rcond, double* work, int* iwork, int* info, std::size_t norm_len);
-}
 
 namespace tl::model {
 namespace {
@@ -72,7 +59,7 @@ void product(const SystemMatrix& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w
             k = static_cast<int>(a.cols());
   const double one = 1.0, zero = 0.0;
   w.resize(m, n);
-  dgemm_("T", "N", &m, &n, &k, &one, a.data(), &k, v.data(), &k, &zero, w.data(), &m, 1, 1);
+  lapack().dgemm("T", "N", &m, &n, &k, &one, a.data(), &k, v.data(), &k, &zero, w.data(), &m, 1, 1);
 }
 
 }  // namespace
@@ -105,16 +92,16 @@ SolveResult DenseLuSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b
   }
   const LuThreads threads(n);
   SystemMatrix lu;
-  resize_in_huge_pages(lu, n, n);
+  lu.resize(n, n);
   lu = a;
   std::vector<int> pivots(static_cast<std::size_t>(n));
   int info = 0;
-  dgetrf_(&n, &n, lu.data(), &n, pivots.data(), &info);
+  lapack().dgetrf(&n, &n, lu.data(), &n, pivots.data(), &info);
   if (info == 0) {
     const double anorm = a.cwiseAbs().rowwise().sum().maxCoeff();
     std::vector<double> work(4 * static_cast<std::size_t>(n));
     std::vector<int> iwork(static_cast<std::size_t>(n));
-    dgecon_("1", &n, lu.data(), &n, &anorm, &out.rcond, work.data(), iwork.data(), &info, 1);
+    lapack().dgecon("1", &n, lu.data(), &n, &anorm, &out.rcond, work.data(), iwork.data(), &info, 1);
   }
   // info > 0 from dgetrf: an exactly zero pivot, rcond 0.
   if (!(out.rcond >= min_rcond_)) {
@@ -125,7 +112,7 @@ SolveResult DenseLuSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b
     throw NumericalError(s.str());
   }
   out.x = b;
-  dgetrs_("T", &n, &nrhs, lu.data(), &n, pivots.data(), out.x.data(), &n, &info, 1);
+  lapack().dgetrs("T", &n, &nrhs, lu.data(), &n, pivots.data(), out.x.data(), &n, &info, 1);
   check_finite(out.x, "solution");
   out.residual = relative_residual(a, out.x, b);
   return out;

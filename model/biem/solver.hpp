@@ -5,13 +5,10 @@
 #include <memory>
 #include <string>
 
+#include "model/biem/system_matrix.hpp"
+
 namespace tl::model {
 
-// The BIE matrix as it is assembled: row by row, each thread writing whole rows of its own (rows
-// of a column-major matrix written by two threads share cache lines, and a transposing copy of
-// an (N/2)² block cost more than the far-field kernels that fill it). LAPACK and BLAS read it
-// as the column-major Aᵀ and are asked for the transposed operation, so it is never copied.
-using SystemMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct SolveResult {
   Eigen::MatrixXd x;      // one column per right-hand side

@@ -34,19 +34,35 @@ Vector3d onto_section(const Profile& profile, const Vector3d& p) {
   return {p.x(), s * p.y(), s * p.z()};
 }
 
-SurfacePatch projected_patch(const Profile& profile, const std::array<Vector3d, 4>& c,
-                             const Vector3d& about, int m) {
-  auto point = [&](int i, int j) {
-    const double u = static_cast<double>(i) / m, v = static_cast<double>(j) / m;
-    const Vector3d bilinear =
-        (1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] + (1 - u) * v * c[3];
-    return onto_section(profile, bilinear);
+// The patch's points on the true surface: the bilinear map of the corners at u = i/m, v = j/m,
+// projected onto the section ellipse, row i of m + 1.
+std::array<Vector3d, 25> patch_points(const Profile& profile, const std::array<Vector3d, 4>& c) {
+  constexpr int m = 4;
+  std::array<Vector3d, 25> points;
+  for (int i = 0; i <= m; ++i) {
+    for (int j = 0; j <= m; ++j) {
+      const double u = static_cast<double>(i) / m, v = static_cast<double>(j) / m;
+      const Vector3d bilinear =
+          (1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] + (1 - u) * v * c[3];
+      points[static_cast<std::size_t>(i * (m + 1) + j)] = onto_section(profile, bilinear);
+    }
+  }
+  return points;
+}
+
+// The patch summed over m × m pieces, m = 4 / stride, from the 5 × 5 points: stride 2 takes
+// every other point, which are the points of m = 2 to the last bit (i/2 = 2i/4 exactly).
+SurfacePatch projected_patch(const std::array<Vector3d, 25>& points, const Vector3d& about,
+                             int stride) {
+  auto point = [&](int i, int j) -> const Vector3d& {
+    return points[static_cast<std::size_t>(stride * (i * 5 + j))];
   };
+  const int m = 4 / stride;
   SurfacePatch out;
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < m; ++j) {
-      const Vector3d p00 = point(i, j), p10 = point(i + 1, j), p11 = point(i + 1, j + 1),
-                     p01 = point(i, j + 1);
+      const Vector3d &p00 = point(i, j), &p10 = point(i + 1, j), &p11 = point(i + 1, j + 1),
+                     &p01 = point(i, j + 1);
       const Vector3d vector = 0.5 * (p11 - p00).cross(p01 - p10);
       out.area += vector.norm();
       out.vector += vector;
@@ -64,8 +80,9 @@ SurfacePatch projected_patch(const Profile& profile, const std::array<Vector3d, 
 
 SurfacePatch surface_patch(const Profile& profile, const std::array<Vector3d, 4>& corners,
                            const Vector3d& about) {
-  const SurfacePatch fine = projected_patch(profile, corners, about, 4);
-  const SurfacePatch coarse = projected_patch(profile, corners, about, 2);
+  const std::array<Vector3d, 25> points = patch_points(profile, corners);
+  const SurfacePatch fine = projected_patch(points, about, 1);
+  const SurfacePatch coarse = projected_patch(points, about, 2);
   return {(16.0 * fine.area - coarse.area) / 15.0, (16.0 * fine.vector - coarse.vector) / 15.0,
           (16.0 * fine.moment - coarse.moment) / 15.0};
 }

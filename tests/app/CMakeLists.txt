@@ -13,8 +13,9 @@ add_test(NAME app.acquire_and_devices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/c
 set_tests_properties(app.acquire_and_devices PROPERTIES LABELS unit)
 # tunnellab starts without Qt, Qwt or libmpi (issue 14: they were most of its start-up); plot
 # and MPI studies exec tunnellab-plot and tunnellab-mpi. ldd lists every library the loader
-# would map, transitively.
+# would map, transitively. Nor OpenBLAS (opened when a command solves, model/biem/lapack.hpp)
+# or OpenSSL's libcrypto (SHA-256 is Nettle's).
 add_test(NAME app.tunnellab_loads_neither_qt_nor_mpi COMMAND bash -c
-  "libs=$(ldd \"$1\") && echo \"$libs\" && ! grep -Eq 'libQt|libqwt|libmpi' <<< \"$libs\""
+  "libs=$(ldd \"$1\") && echo \"$libs\" && ! grep -Eq 'libQt|libqwt|libmpi|libopenblas|libcrypto' <<< \"$libs\""
   bash $<TARGET_FILE:tunnellab>)
 set_tests_properties(app.tunnellab_loads_neither_qt_nor_mpi PROPERTIES LABELS unit)

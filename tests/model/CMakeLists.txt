@@ -20,6 +20,7 @@ tl_add_test(test_model_biem
   SOURCES biem/test_influence.cpp biem/test_sphere.cpp biem/test_spheroid.cpp biem/test_wall.cpp
           biem/test_surface_velocity.cpp biem/test_wall_vehicles.cpp biem/test_mirror_symmetry.cpp
           biem/test_far_field.cpp biem/test_accuracy.cpp biem/test_pressure_forces.cpp
+          biem/test_system_matrix.cpp
   LIBS tl_model tl_model_reference tl_test_support)
 tl_add_test(test_model_prediction SOURCES prediction/test_prediction.cpp prediction/test_sweep_reuse.cpp
   prediction/test_discretization_error.cpp

@@ -1,0 +1,94 @@
+// The engine's large matrix: row-major, in storage of its own that the kernel backs with 2 MB
+// pages, because on the development machine (a virtual machine) the first touch of a 4 KB page
+// costs more than the kernels that fill it.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
+
+namespace tl::model {
+
+using RowMajorMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Storage for `bytes` (freed with std::free). From 256 KB it is 2 MB-aligned, its size rounded
+// up to whole 2 MB pages, and advised (madvise MADV_HUGEPAGE) before anything touches it, so
+// that each 2 MB is one page fault instead of 512. Measured in fresh processes: 1.8 MB (a
+// 900-panel CSDL's even half) first touched in 6.5–7.0 ms in 4 KB pages and 0.26–0.33 ms in a
+// huge page; `bench_biem`'s "first touch", 96 MB on 2 threads, 0.16–0.19 s against 0.02–0.11 s
+// at rest. A hint only: where the kernel has no transparent huge pages, nothing but the
+// rounding changes. Throws std::bad_alloc.
+// The first call also keeps freed memory in the process (glibc: blocks up to 32 MB from the
+// heap, the heap not trimmed below 256 MB), so that the next case of a sweep reuses pages
+// already touched instead of faulting in new ones: a process-wide setting, harmless to the
+// rest of the program (its memory is returned when it exits).
+double* allocate_matrix_storage(std::size_t bytes);
+
+// The BIE matrix as it is assembled: row by row, each thread writing whole rows of its own (rows
+// of a column-major matrix written by two threads share cache lines, and a transposing copy of
+// an (N/2)² block cost more than the far-field kernels that fill it). LAPACK and BLAS read it
+// as the column-major Aᵀ and are asked for the transposed operation, so it is never copied.
+// An Eigen::Map over storage from allocate_matrix_storage (Eigen's own matrices take theirs
+// from malloc, which gives neither the alignment nor the advice in time): it reads and writes
+// like a RowMajorMatrixXd, owns its storage, and its values are unset after resize().
+class SystemMatrix : public Eigen::Map<RowMajorMatrixXd, Eigen::Aligned16> {
+ public:
+  using Base = Eigen::Map<RowMajorMatrixXd, Eigen::Aligned16>;
+
+  SystemMatrix() : Base(nullptr, 0, 0) {}
+  SystemMatrix(Eigen::Index rows, Eigen::Index cols) : SystemMatrix() { resize(rows, cols); }
+  SystemMatrix(const SystemMatrix& other) : SystemMatrix() { *this = other; }
+  SystemMatrix(SystemMatrix&& other) noexcept : SystemMatrix() { swap(other); }
+  // From any matrix expression (an Eigen::MatrixXd in the tests): a copy.
+  template <typename Derived>
+  SystemMatrix(const Eigen::DenseBase<Derived>& other) : SystemMatrix() {  // NOLINT: implicit
+    *this = other;
+  }
+
+  SystemMatrix& operator=(const SystemMatrix& other) {
+    if (this != &other) assign(other);
+    return *this;
+  }
+  SystemMatrix& operator=(SystemMatrix&& other) noexcept {
+    swap(other);
+    return *this;
+  }
+  template <typename Derived>
+  SystemMatrix& operator=(const Eigen::DenseBase<Derived>& other) {
+    assign(other);
+    return *this;
+  }
+  using Base::operator+=;
+  using Base::operator-=;
+
+  // New storage of rows × cols when the size changes (the old values are not kept).
+  void resize(Eigen::Index rows, Eigen::Index cols);
+  void setZero(Eigen::Index rows, Eigen::Index cols) {
+    resize(rows, cols);
+    Base::setZero();
+  }
+  using Base::setZero;
+
+  void swap(SystemMatrix& other) noexcept;
+
+ private:
+  struct Free {
+    void operator()(double* p) const noexcept;
+  };
+  // Into new storage when the size changes, filled before the old is freed (other may read it).
+  template <typename Derived>
+  void assign(const Eigen::DenseBase<Derived>& other) {
+    if (other.rows() == rows() && other.cols() == cols()) {
+      Base::operator=(other);
+      return;
+    }
+    SystemMatrix fresh(other.rows(), other.cols());
+    fresh.Base::operator=(other);
+    swap(fresh);
+  }
+  void point_at(double* data, Eigen::Index rows, Eigen::Index cols);
+
+  std::unique_ptr<double, Free> storage_;
+};
+
+}  // namespace tl::model

@@ -1,0 +1,73 @@
+// The engine's matrix storage and OpenBLAS opened at run time: values as Eigen's own matrix
+// would hold them, storage where the huge pages need it, the same answers loaded ahead.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <utility>
+
+#include "model/biem/lapack.hpp"
+#include "model/biem/solver.hpp"
+#include "model/biem/system_matrix.hpp"
+
+namespace tl::model {
+namespace {
+
+std::uintptr_t address(const SystemMatrix& m) { return reinterpret_cast<std::uintptr_t>(m.data()); }
+
+TEST(SystemMatrix, LargeStorageStartsOnA2MBPageSmallOnACacheLine) {
+  // 200² doubles = 320 KB, above the 256 KB from which a huge page pays; 20² is below.
+  const SystemMatrix large(200, 200), small(20, 20);
+  EXPECT_EQ(address(large) % (std::uintptr_t{2} << 20), 0u);
+  EXPECT_EQ(address(small) % 64u, 0u);
+}
+
+TEST(SystemMatrix, HoldsCopiesMovesAndAssignmentsAsARowMajorEigenMatrixWould) {
+  const Eigen::MatrixXd reference = Eigen::MatrixXd::Random(7, 5);  // column-major
+  SystemMatrix m = reference;
+  ASSERT_EQ(m.rows(), 7);
+  ASSERT_EQ(m.cols(), 5);
+  EXPECT_EQ(Eigen::MatrixXd(m), reference);
+  EXPECT_EQ(m(2, 3), m.data()[2 * 5 + 3]);  // row-major: LAPACK reads it as the transpose
+
+  SystemMatrix copy = m;
+  copy(0, 0) += 1.0;
+  EXPECT_EQ(m(0, 0), reference(0, 0)) << "a copy must not share storage";
+
+  const double* storage = m.data();
+  SystemMatrix moved = std::move(m);
+  EXPECT_EQ(moved.data(), storage);
+  EXPECT_EQ(Eigen::MatrixXd(moved), reference);
+
+  // An expression that reads the matrix it is assigned to, into a new size.
+  moved = moved.topLeftCorner(3, 2).eval() * 2.0;
+  moved = moved.block(1, 0, 2, 2);
+  EXPECT_EQ(moved.rows(), 2);
+  EXPECT_EQ(Eigen::MatrixXd(moved), (2.0 * reference.block(1, 0, 2, 2)).eval());
+
+  SystemMatrix sum = SystemMatrix::Constant(3, 3, 1.0);
+  sum += Eigen::Matrix3d::Identity();
+  EXPECT_EQ(sum(1, 1), 2.0);
+  EXPECT_EQ(sum(1, 2), 1.0);
+  sum.setZero(4, 2);
+  EXPECT_EQ(sum.rows(), 4);
+  EXPECT_EQ(sum.cwiseAbs().sum(), 0.0);
+}
+
+TEST(Lapack, LoadedAheadWhileTheCallerWorksGivesEigensSolution) {
+  load_lapack_ahead();
+  load_lapack_ahead();  // again: nothing more
+  const int n = 300;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n);
+  a.diagonal().array() += n;  // well conditioned, as a BIE matrix is
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
+  // The solver waits for the load under way, then factorizes.
+  const SolveResult lu = DenseLuSolver().solve(a, b);
+  const Eigen::MatrixXd x = a.partialPivLu().solve(b);
+  // Two LU factorizations of a matrix with condition ~1: they agree to rounding, ~1e-15.
+  EXPECT_LT((lu.x - x).norm() / x.norm(), 1e-13);
+  EXPECT_NE(lapack().dgetrf, nullptr);
+}
+
+}  // namespace
+}  // namespace tl::model
