@@ -55,15 +55,16 @@ class GmresSolver : public LinearSolver {
   int max_iterations_;
 };
 
-// LU below `gmres_from` unknowns, GMRES (1e-10) from there: LU's O(N³) passes GMRES's ~10
-// iterations of O(N² m) between 1000 unknowns (the two equal within the noise) and 2450 (GMRES
-// 3.5-3.9x faster), measured side by side by bench_biem ("half systems") at load average 8.4.
+// LU below `gmres_from` unknowns, GMRES (1e-10) from there: GMRES's ~10 iterations of O(N² m)
+// pass LU's O(N³) between 450 unknowns (GMRES 1.3x faster at rest, equal at load average 8.4)
+// and 1035 (2.4-2.6x at rest), measured side by side by bench_biem ("half systems"). Below 1000
+// the LU's few milliseconds buy its condition estimate for the thesis's 900-panel meshes.
 // A tolerance of 1e-10 changes Cs, Cm and the added mass by ~1e-11 relative (tested). LU refuses
 // an ill-conditioned system by its rcond; GMRES has none (rcond 0, "unknown"), so a system that
 // needs more than 100 iterations, ten times a well-conditioned one's, is refused instead.
 class SizedSolver : public LinearSolver {
  public:
-  explicit SizedSolver(long gmres_from = 1500) : gmres_from_(gmres_from) {}
+  explicit SizedSolver(long gmres_from = 1000) : gmres_from_(gmres_from) {}
   std::string name() const override;
   SolveResult solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const override;
 

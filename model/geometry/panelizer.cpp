@@ -183,13 +183,15 @@ BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile) {
   out.nt = nt;
   out.nx = nx;
   out.pivot = vehicle.pivot;
-  out.patches.reserve(static_cast<std::size_t>(nt) * nx);
+  out.patches.resize(static_cast<std::size_t>(nt) * nx);
+#pragma omp parallel for schedule(static) if (nx * nt >= 256)
   for (int k = 0; k < nx; ++k)
     for (int l = 0; l < nt; ++l)
-      out.patches.push_back(surface_patch(profile,
-                                          {on_surface.at(k, l), on_surface.at(k + 1, l),
-                                           on_surface.at(k + 1, l + 1), on_surface.at(k, l + 1)},
-                                          out.pivot));
+      out.patches[static_cast<std::size_t>(k * nt + l)] =
+          surface_patch(profile,
+                        {on_surface.at(k, l), on_surface.at(k + 1, l), on_surface.at(k + 1, l + 1),
+                         on_surface.at(k, l + 1)},
+                        out.pivot);
   out.corners = std::move(body.corner);
   return out;
 }

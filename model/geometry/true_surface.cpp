@@ -140,6 +140,9 @@ double offset_to_collocate_on_surface(const Profile& profile, CornerGrid& g) {
   for (int pass = 0; pass <= 4; ++pass) {
     double radius = 0.0;
     residual = 0.0;
+    // Each panel's depth is its own (a maximum is the same in any order): the meshing of a
+    // 900-panel CSDL was a fifth of one `tunnellab predict` before the threads.
+#pragma omp parallel for schedule(static) reduction(max : radius, residual) if (nx * nt >= 256)
     for (int k = 0; k < nx; ++k) {
       for (int l = 0; l < nt; ++l) {
         const Panel p = grid_panel(g, k, l);
