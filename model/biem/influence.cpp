@@ -10,17 +10,30 @@ namespace {
 
 using Eigen::Vector3d;
 
-// The signed solid angle of a triangle seen from p, given the vectors r_k from p to its corners
-// (counter-clockwise) and their lengths l_k, positive on the side its normal points to (van
-// Oosterom & Strackee 1983); equal to Newman's geometric form of the constant dipole. Points
-// exactly in the triangle's plane give 0 here only when they are outside it; the caller handles
-// in-plane points.
-double triangle_solid_angle(const Vector3d& r1, const Vector3d& r2, const Vector3d& r3, double l1,
-                            double l2, double l3) {
-  const double triple = r1.dot(r2.cross(r3));
-  const double denom = l1 * l2 * l3 + r1.dot(r2) * l3 + r1.dot(r3) * l2 + r2.dot(r3) * l1;
-  // The triple product of the vectors to the vertices is negative on the normal side.
-  return -2.0 * std::atan2(triple, denom);
+// The solid angle of a triangle seen from p is −2 atan2(triple, denom), given the vectors r_k
+// from p to its corners (counter-clockwise) and their lengths l_k, positive on the side its
+// normal points to (van Oosterom & Strackee 1983); equal to Newman's geometric form of the
+// constant dipole. This gives the atan2's two arguments (the triple product of the vectors to
+// the vertices is negative on the normal side). Points exactly in the triangle's plane give 0
+// only when they are outside it; the caller handles in-plane points.
+struct HalfAngle {
+  double sine, cosine;  // unnormalized: the half angle is atan2(sine, cosine)
+};
+HalfAngle triangle_half_angle(const Vector3d& r1, const Vector3d& r2, const Vector3d& r3,
+                              double l1, double l2, double l3) {
+  return {r1.dot(r2.cross(r3)),
+          l1 * l2 * l3 + r1.dot(r2) * l3 + r1.dot(r3) * l2 + r2.dot(r3) * l1};
+}
+
+// A quadrilateral's solid angle from its two triangles' half angles with one atan2 of their
+// product, as arg(z1 z2) = arg z1 + arg z2 while the sum stays inside (−π/2, π/2), which the
+// positive real part of the product ensures (|Ω| < π: every point not right at the panel);
+// nearer, where the sum may reach ±π and the product's argument would wrap, the two separately.
+// The atan2s were a third of the exact kernel's time.
+double quad_solid_angle(const HalfAngle& a, const HalfAngle& b) {
+  const double re = a.cosine * b.cosine - a.sine * b.sine;
+  if (re > 0.0) return -2.0 * std::atan2(a.sine * b.cosine + b.sine * a.cosine, re);
+  return -2.0 * (std::atan2(a.sine, a.cosine) + std::atan2(b.sine, b.cosine));
 }
 
 }  // namespace
@@ -39,8 +52,11 @@ Influence influence(const Vector3d& p, const FlatPanel& f) {
   // value zero on it; the tolerance is far below any collocation distance of a real mesh.
   const bool in_plane = std::abs(z) <= 1e-10 * f.radius;
   if (!in_plane) {
-    out.dipole = triangle_solid_angle(r[0], r[1], r[2], l[0], l[1], l[2]);
-    if (f.count == 4) out.dipole += triangle_solid_angle(r[0], r[2], r[3], l[0], l[2], l[3]);
+    const HalfAngle first = triangle_half_angle(r[0], r[1], r[2], l[0], l[1], l[2]);
+    if (f.count == 4)
+      out.dipole = quad_solid_angle(first, triangle_half_angle(r[0], r[2], r[3], l[0], l[2], l[3]));
+    else
+      out.dipole = -2.0 * std::atan2(first.sine, first.cosine);
   }
   // Source (Newman 1986 eq. 3.10 in vector form): Σ_e q_e ln((r_a + r_b + d)/(r_a + r_b − d)) − z
   // Ω, q_e the signed in-plane distance of p's projection to edge e (positive inside).
