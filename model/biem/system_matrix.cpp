@@ -1,8 +1,11 @@
-// The engine's matrix storage: 2 MB-aligned and advised for huge pages from 256 KB; glibc told
-// to keep freed memory.
+// The engine's matrix storage: whole 2 MB pages from 256 KB, advised for huge pages and kept
+// for reuse when freed; glibc told to keep the rest of the freed memory.
 #include "model/biem/system_matrix.hpp"
 
+#include <cstdint>
 #include <cstdlib>
+#include <iterator>
+#include <map>
 #include <mutex>
 #include <new>
 #include <utility>
@@ -19,53 +22,133 @@ constexpr std::size_t kHugePage = std::size_t{2} << 20;
 // Below this a huge page would more than quadruple the memory for a gain of at most 64 faults.
 constexpr std::size_t kHugeFrom = std::size_t{256} << 10;
 constexpr std::size_t kAlignment = 64;  // a cache line; Eigen::Aligned16 needs 16
+constexpr std::size_t kKeptAtMost = std::size_t{1} << 30;
+
+std::size_t round_up(std::size_t bytes, std::size_t to) { return (bytes + to - 1) / to * to; }
 
 void keep_freed_memory() {
 #ifdef __GLIBC__
   static std::once_flag once;
   std::call_once(once, [] {
-    // 32 MB is glibc's largest mmap threshold on 64 bits; larger blocks are mapped (and then
-    // in huge pages, below) whatever is set here.
+    // For the engine's other buffers (right-hand sides, GMRES's bases): blocks up to 32 MB,
+    // glibc's largest mmap threshold on 64 bits, from the heap, the heap not trimmed below
+    // 256 MB, so that the next case reuses pages already touched.
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
   });
 #endif
 }
 
-std::size_t round_up(std::size_t bytes, std::size_t to) { return (bytes + to - 1) / to * to; }
+// A fresh run of `size` bytes (a multiple of 2 MB) starting on a 2 MB boundary: more is mapped
+// and the ends cut off, then the run is advised before its first touch.
+void* map_huge(std::size_t size) {
+#ifdef __linux__
+  void* mapped = mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE,
+                      MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (mapped == MAP_FAILED) throw std::bad_alloc();
+  const auto begin = reinterpret_cast<std::uintptr_t>(mapped);
+  const std::uintptr_t aligned = round_up(begin, kHugePage);
+  if (aligned > begin) munmap(mapped, aligned - begin);
+  const std::uintptr_t tail = begin + size + kHugePage - (aligned + size);
+  if (tail > 0) munmap(reinterpret_cast<void*>(aligned + size), tail);
+  // A failure (no THP in this kernel) leaves ordinary pages: the same numbers, slower.
+  madvise(reinterpret_cast<void*>(aligned), size, MADV_HUGEPAGE);
+  return reinterpret_cast<void*>(aligned);
+#else
+  void* p = std::aligned_alloc(kHugePage, size);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+#endif
+}
+
+void unmap_huge(void* p, std::size_t size) {
+#ifdef __linux__
+  munmap(p, size);
+#else
+  (void)size;
+  std::free(p);
+#endif
+}
+
+// The freed huge-page blocks, by size; a process-wide pool shared by every thread.
+class KeptBlocks {
+ public:
+  // The smallest kept block of at least `size` bytes and at most twice that, with its own
+  // size; {nullptr, 0} when there is none.
+  std::pair<void*, std::size_t> take(std::size_t size) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = blocks_.lower_bound(size);
+    if (it == blocks_.end() || it->first > 2 * size) return {nullptr, 0};
+    const std::pair<void*, std::size_t> block{it->second, it->first};
+    kept_ -= it->first;
+    blocks_.erase(it);
+    return block;
+  }
+  // Kept while the pool stays within its bound, else returned to the kernel (the largest
+  // blocks first, which are the least likely to fit the next matrix).
+  void give(void* p, std::size_t size) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    blocks_.emplace(size, p);
+    kept_ += size;
+    while (kept_ > kKeptAtMost && !blocks_.empty()) {
+      const auto largest = std::prev(blocks_.end());
+      kept_ -= largest->first;
+      unmap_huge(largest->second, largest->first);
+      blocks_.erase(largest);
+    }
+  }
+
+ private:
+  std::mutex mutex_;
+  std::multimap<std::size_t, void*> blocks_;
+  std::size_t kept_ = 0;
+};
+
+KeptBlocks& kept_blocks() {
+  // Never destroyed: a matrix freed by a static destructor at exit still finds it.
+  static KeptBlocks* pool = new KeptBlocks;
+  return *pool;
+}
 
 }  // namespace
 
-double* allocate_matrix_storage(std::size_t bytes) {
+MatrixStorage::MatrixStorage(std::size_t bytes) {
   keep_freed_memory();
-  const bool huge = bytes >= kHugeFrom;
-  const std::size_t alignment = huge ? kHugePage : kAlignment;
-  const std::size_t size = round_up(bytes == 0 ? 1 : bytes, alignment);
-  void* p = std::aligned_alloc(alignment, size);
-  if (p == nullptr) throw std::bad_alloc();
-#ifdef __linux__
-  // glibc writes its bookkeeping before the block and after its end, so these pages are
-  // untouched: each 2 MB of them becomes one huge page at its first touch. A failure (no THP
-  // in this kernel) leaves ordinary pages: the same numbers, slower.
-  if (huge) madvise(p, size, MADV_HUGEPAGE);
-#endif
-  return static_cast<double*>(p);
+  if (bytes < kHugeFrom) {
+    bytes_ = round_up(bytes == 0 ? 1 : bytes, kAlignment);
+    data_ = static_cast<double*>(std::aligned_alloc(kAlignment, bytes_));
+    if (data_ == nullptr) throw std::bad_alloc();
+    return;
+  }
+  const std::size_t size = round_up(bytes, kHugePage);
+  auto [p, kept_size] = kept_blocks().take(size);
+  if (p == nullptr) {
+    p = map_huge(size);
+    kept_size = size;
+  }
+  data_ = static_cast<double*>(p);
+  bytes_ = kept_size;  // a kept block may be larger than asked: it goes back whole
 }
 
-void SystemMatrix::Free::operator()(double* p) const noexcept { std::free(p); }
+MatrixStorage::~MatrixStorage() {
+  if (data_ == nullptr) return;
+  if (bytes_ < kHugeFrom)
+    std::free(data_);
+  else
+    kept_blocks().give(data_, bytes_);
+}
 
 void SystemMatrix::resize(Eigen::Index rows, Eigen::Index cols) {
-  if (rows == this->rows() && cols == this->cols() && (storage_ || rows * cols == 0)) return;
-  const auto count = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
-  std::unique_ptr<double, Free> storage(allocate_matrix_storage(count * sizeof(double)));
-  point_at(storage.get(), rows, cols);
-  storage_ = std::move(storage);
+  const auto bytes =
+      static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) * sizeof(double);
+  if (bytes > storage_.bytes()) storage_ = MatrixStorage(bytes);
+  point_at(storage_.data(), rows, cols);
 }
 
 void SystemMatrix::swap(SystemMatrix& other) noexcept {
   const Eigen::Index rows = this->rows(), cols = this->cols();
   point_at(other.data(), other.rows(), other.cols());
-  other.point_at(storage_.get() ? storage_.get() : nullptr, rows, cols);
+  other.point_at(storage_.data(), rows, cols);
   storage_.swap(other.storage_);
 }
 

@@ -5,32 +5,55 @@
 
 #include <Eigen/Core>
 #include <cstddef>
-#include <memory>
+#include <utility>
 
 namespace tl::model {
 
 using RowMajorMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// Storage for `bytes` (freed with std::free). From 256 KB it is 2 MB-aligned, its size rounded
-// up to whole 2 MB pages, and advised (madvise MADV_HUGEPAGE) before anything touches it, so
-// that each 2 MB is one page fault instead of 512. Measured in fresh processes: 1.8 MB (a
+// Storage for a matrix of at least `bytes`, aligned to a cache line. From 256 KB it is whole
+// 2 MB pages, 2 MB-aligned and advised (madvise MADV_HUGEPAGE) before anything touches it, so
+// that each 2 MB is one page fault instead of 512; measured in fresh processes, 1.8 MB (a
 // 900-panel CSDL's even half) first touched in 6.5–7.0 ms in 4 KB pages and 0.26–0.33 ms in a
-// huge page; `bench_biem`'s "first touch", 96 MB on 2 threads, 0.16–0.19 s against 0.02–0.11 s
-// at rest. A hint only: where the kernel has no transparent huge pages, nothing but the
-// rounding changes. Throws std::bad_alloc.
-// The first call also keeps freed memory in the process (glibc: blocks up to 32 MB from the
-// heap, the heap not trimmed below 256 MB), so that the next case of a sweep reuses pages
-// already touched instead of faulting in new ones: a process-wide setting, harmless to the
-// rest of the program (its memory is returned when it exits).
-double* allocate_matrix_storage(std::size_t bytes);
+// huge page, and `bench_biem`'s "first touch", 96 MB on 2 threads, 0.16–0.19 s against
+// 0.02–0.11 s at rest. Such blocks are kept when freed (up to 1 GiB in all) and handed out again
+// for a matrix of up to their size and no less than half of it: a sweep's next case, an
+// estimate's coarser mesh, a session's next point find their pages touched already (glibc's
+// aligned blocks were not reused: two 600² matrices a case grew the heap by 4 MB a case, to
+// 72 MB). Throws std::bad_alloc. A hint only: where the kernel has no transparent huge pages,
+// nothing but the rounding changes.
+class MatrixStorage {
+ public:
+  MatrixStorage() = default;
+  explicit MatrixStorage(std::size_t bytes);
+  ~MatrixStorage();
+  MatrixStorage(MatrixStorage&& other) noexcept { swap(other); }
+  MatrixStorage& operator=(MatrixStorage&& other) noexcept {
+    swap(other);
+    return *this;
+  }
+  MatrixStorage(const MatrixStorage&) = delete;
+  MatrixStorage& operator=(const MatrixStorage&) = delete;
+
+  double* data() const { return data_; }
+  std::size_t bytes() const { return bytes_; }  // what was allocated: at least what was asked
+  void swap(MatrixStorage& other) noexcept {
+    std::swap(data_, other.data_);
+    std::swap(bytes_, other.bytes_);
+  }
+
+ private:
+  double* data_ = nullptr;
+  std::size_t bytes_ = 0;
+};
 
 // The BIE matrix as it is assembled: row by row, each thread writing whole rows of its own (rows
 // of a column-major matrix written by two threads share cache lines, and a transposing copy of
 // an (N/2)² block cost more than the far-field kernels that fill it). LAPACK and BLAS read it
 // as the column-major Aᵀ and are asked for the transposed operation, so it is never copied.
-// An Eigen::Map over storage from allocate_matrix_storage (Eigen's own matrices take theirs
-// from malloc, which gives neither the alignment nor the advice in time): it reads and writes
-// like a RowMajorMatrixXd, owns its storage, and its values are unset after resize().
+// An Eigen::Map over a MatrixStorage (Eigen's own matrices take theirs from malloc, which gives
+// neither the alignment nor the advice in time): it reads and writes like a RowMajorMatrixXd,
+// owns its storage, and its values are unset after resize().
 class SystemMatrix : public Eigen::Map<RowMajorMatrixXd, Eigen::Aligned16> {
  public:
   using Base = Eigen::Map<RowMajorMatrixXd, Eigen::Aligned16>;
@@ -61,7 +84,8 @@ class SystemMatrix : public Eigen::Map<RowMajorMatrixXd, Eigen::Aligned16> {
   using Base::operator+=;
   using Base::operator-=;
 
-  // New storage of rows × cols when the size changes (the old values are not kept).
+  // rows × cols in the storage it has when that is large enough, else in new storage; the old
+  // values are not kept.
   void resize(Eigen::Index rows, Eigen::Index cols);
   void setZero(Eigen::Index rows, Eigen::Index cols) {
     resize(rows, cols);
@@ -72,9 +96,6 @@ class SystemMatrix : public Eigen::Map<RowMajorMatrixXd, Eigen::Aligned16> {
   void swap(SystemMatrix& other) noexcept;
 
  private:
-  struct Free {
-    void operator()(double* p) const noexcept;
-  };
   // Into new storage when the size changes, filled before the old is freed (other may read it).
   template <typename Derived>
   void assign(const Eigen::DenseBase<Derived>& other) {
@@ -88,7 +109,7 @@ class SystemMatrix : public Eigen::Map<RowMajorMatrixXd, Eigen::Aligned16> {
   }
   void point_at(double* data, Eigen::Index rows, Eigen::Index cols);
 
-  std::unique_ptr<double, Free> storage_;
+  MatrixStorage storage_;
 };
 
 }  // namespace tl::model
