@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "model/biem/added_mass.hpp"
+#include "model/biem/pressure_forces.hpp"
 #include "model/biem/surface_velocity.hpp"
 #include "model/geometry/panel_frame.hpp"
 #include "model/geometry/panelizer.hpp"
@@ -202,7 +204,8 @@ void print_parts(int n, std::optional<double> gap, const Variant& var) {
   const Profile profile(v);
   const std::optional<double> h =
       gap ? std::optional<double>(kRadius + 2 * kRadius * *gap) : std::nullopt;
-  const Mesh mesh = variant_mesh(v, profile, var, h);
+  const Mesh mesh = std::string(var.name) == "panelizer" ? panelize(v, profile)
+                                                         : variant_mesh(v, profile, var, h);
   const ExactSway exact(gap);
   const double k_exact = exact_k(gap);
   const double volume = 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3);
@@ -315,6 +318,44 @@ void print_parts(int n, std::optional<double> gap, const Variant& var) {
     }
   }
   auto pct = [&](double integral) { return 100 * (-integral / volume / k_exact - 1); };
+  {
+    const Eigen::MatrixXd w = potential_weights(mesh);
+    double at_feet = 0, biem_feet = 0, max_depth_diff = 0;
+    for (int i = 0; i < mesh.size(); ++i) {
+      const Panel& pa = mesh.panel(i);
+      const Vector3d f = pa.centroid + pa.surface_depth * pa.normal;
+      max_depth_diff = std::max(max_depth_diff, std::abs((f - kCentre).norm() - kRadius));
+      at_feet += exact(f) * w(i, 1);
+      biem_feet += (phi(i) + pa.surface_depth * pa.normal.y()) * w(i, 1);
+    }
+    double worst = 0, worst_rel = 0, worst_vec = 0, worst_area = 0;
+    int worst_k = -1, worst_l = -1;
+    for (int k = 0; k < n; ++k)
+      for (int l = 0; l < n; ++l) {
+        const Panel& pa = mesh.panel(mesh.index(k, l));
+        const Vector3d f = pa.centroid + pa.surface_depth * pa.normal;
+        SurfaceMoments g = zero_surface_moments();
+        Vector3d gv = Vector3d::Zero();
+        double ga = 0;
+        for_patch_points(n, k, l, [&](const Vector3d&, const Vector3d& nn, double ds) { gv += nn * ds; ga += ds; });
+        if ((gv - pa.surface_vector).norm() / ga > worst_vec) { worst_k = k; worst_l = l; }
+        worst_vec = std::max(worst_vec, (gv - pa.surface_vector).norm() / ga);
+        worst_area = std::max(worst_area, std::abs(ga - pa.surface_area) / ga);
+        for_patch_points(n, k, l, [&](const Vector3d& r, const Vector3d& nn, double ds) {
+          const double u = (r - f).dot(pa.t1), vv = (r - f).dot(pa.t2);
+          const double q[5] = {u, vv, u * u, vv * vv, u * vv};
+          for (int e = 0; e < 5; ++e) g[static_cast<std::size_t>(e)] += q[e] * nn * ds;
+        });
+        for (int e = 0; e < 5; ++e) {
+          const double d = (g[static_cast<std::size_t>(e)] - pa.surface_vector_moments[static_cast<std::size_t>(e)]).norm();
+          worst = std::max(worst, d);
+          worst_rel = std::max(worst_rel, d / (pa.surface_area * std::pow(std::sqrt(pa.surface_area), e < 2 ? 1 : 2)));
+        }
+      }
+    std::printf("moments against Gauss: worst %.2e, over A h^p %.2e; surface_vector %.2e (at %d,%d), area %.2e of the area\n", worst, worst_rel, worst_vec, worst_k, worst_l, worst_area);
+    std::printf("potential_weights: exact phi at the feet %+.4f %%, BIEM %+.4f %% (feet off the sphere by %.1e)\n",
+                pct(at_feet), pct(biem_feet), max_depth_diff);
+  }
   std::printf("quadratic's error: pole rings %+.4f %%, next rings %+.4f %%, the rest %+.4f %%\n",
               -100 * pole_err / volume / k_exact, -100 * next_err / volume / k_exact,
               -100 * rest_err / volume / k_exact);
@@ -324,6 +365,59 @@ void print_parts(int n, std::optional<double> gap, const Variant& var) {
               n, n, gap ? "wall" : "unbounded", pct(exact_integral), pct(mid), pct(mid_slope),
               pct(biem), 100 * (p.added_mass(1, 1) / (kDensity * volume) / k_exact - 1),
               pct(biem_depth), pct(biem_slope), pct(exact_quad), pct(biem_quad));
+}
+
+void surge_parts(int n) {
+  const Vehicle v = sphere(n, std::nullopt);
+  const Profile profile(v);
+  const Mesh mesh = panelize(v, profile);
+  auto exact = [](const Vector3d& p) {
+    const Vector3d r = p - kCentre;
+    return -0.5 * std::pow(kRadius, 3) * r.x() / std::pow(r.norm(), 3);
+  };
+  PredictOptions o;
+  o.reference = {std::numbers::pi * kRadius * kRadius, 2 * kRadius};
+  Flow flow;
+  const Prediction p = predict(mesh, flow, o);
+  const Eigen::VectorXd phi = -p.phi;
+  const Eigen::MatrixXd mid = surface_weights(mesh), w = potential_weights(mesh);
+  double ex_c_mid = 0, ex_f_mid = 0, ex_f_new = 0, b_mid = 0, b_f_mid = 0, b_new = 0;
+  double pole_new = 0, pole_exact = 0;
+  for (int i = 0; i < mesh.size(); ++i) {
+    const Panel& pa = mesh.panel(i);
+    const Vector3d f = pa.centroid + pa.surface_depth * pa.normal;
+    ex_c_mid += exact(pa.centroid) * mid(i, 0);
+    ex_f_mid += exact(f) * mid(i, 0);
+    ex_f_new += exact(f) * w(i, 0);
+    b_mid += phi(i) * mid(i, 0);
+    b_f_mid += (phi(i) + pa.surface_depth * pa.normal.x()) * mid(i, 0);
+    b_new += (phi(i) + pa.surface_depth * pa.normal.x()) * w(i, 0);
+    if (i < n || i >= mesh.size() - n) pole_new += exact(f) * w(i, 0);
+  }
+  (void)pole_exact;
+  // The solve's own error by ring: Σ (φ − φ_exact(centroid)) w over the ring, as a share of k.
+  {
+    std::printf("  solve's error by ring (%% of k):");
+    double total = 0;
+    for (int k = 0; k < n; ++k) {
+      double e = 0;
+      for (int l = 0; l < n; ++l) {
+        const int i = mesh.index(k, l);
+        e += (phi(i) - exact(mesh.panel(i).centroid)) * mid(i, 0);
+      }
+      const double share = -100 * e / (4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3)) / 0.5;
+      total += share;
+      if (k < 4 || k >= n - 4 || k == n / 2) std::printf(" %d:%+.3f", k, share);
+    }
+    std::printf(" total %+.3f\n", total);
+  }
+  const double vol = 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3);
+  auto pct = [&](double s) { return 100 * (-s / vol / 0.5 - 1); };
+  std::printf("%dx%d surge: predict %+.4f %% | exact phi: at centroids, midpoint %+.4f %%; at feet, "
+              "midpoint %+.4f %%, potential_weights %+.4f %% | BIEM: midpoint %+.4f %%, at feet "
+              "midpoint %+.4f %%, potential_weights %+.4f %%\n",
+              n, n, 100 * (p.added_mass(0, 0) / (kDensity * vol) / 0.5 - 1), pct(ex_c_mid),
+              pct(ex_f_mid), pct(ex_f_new), pct(b_mid), pct(b_f_mid), pct(b_new));
 }
 
 void write_panels(const Mesh& mesh, const std::string& path) {
@@ -375,6 +469,10 @@ int main(int argc, char** argv) try {
   const double gap = 0.5;
   if (reference_only) {
     std::printf("%.12f %.12f\n", exact_k(std::nullopt), exact_k(gap));
+    return 0;
+  }
+  if (std::getenv("SURGE")) {
+    for (int n : counts) surge_parts(n);
     return 0;
   }
   if (parts) {

@@ -46,6 +46,10 @@ struct BodyFrameMesh {
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> corners;
   std::vector<SurfacePatch> patches;  // panel k * nt + l
+  // Per panel, for the added mass's integration: its centroid's depth below the true surface
+  // along its normal, and its patch's moments about that foot (about the pivot for the moment's).
+  std::vector<double> depths;
+  std::vector<PatchMoments> moments;
 };
 BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile);
 
