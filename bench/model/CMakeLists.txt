@@ -6,3 +6,4 @@ target_compile_definitions(bench_biem PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DI
 # bench_added_mass_accuracy: the sphere's added-mass error, one change of the mesh at a time.
 add_executable(bench_added_mass_accuracy added_mass_accuracy.cpp)
 target_link_libraries(bench_added_mass_accuracy PRIVATE tl_model tl_model_reference)
+target_compile_definitions(bench_added_mass_accuracy PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

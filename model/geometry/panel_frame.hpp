@@ -10,14 +10,6 @@ namespace tl::model {
 // Corners are ordered so that (c[2]-c[0]) x (c[3]-c[1]) points out of the body into the fluid.
 // At the poles a panel is a triangle: two of its corners coincide (the thesis collapses the
 // pole edge).
-// Five moments of a patch, q = u, v, u², v², uv in a panel's plane coordinates (Panel below).
-using SurfaceMoments = std::array<Eigen::Vector3d, 5>;
-inline SurfaceMoments zero_surface_moments() {
-  SurfaceMoments z;
-  z.fill(Eigen::Vector3d::Zero());
-  return z;
-}
-
 struct Panel {
   std::array<Eigen::Vector3d, 4> corners;  // as meshed (not yet projected)
   Eigen::Vector3d centroid;                // area centroid of the projected panel
@@ -33,14 +25,6 @@ struct Panel {
   double surface_area = 0.0;                                 // m²
   Eigen::Vector3d surface_vector = Eigen::Vector3d::Zero();  // m²
   Eigen::Vector3d surface_moment = Eigen::Vector3d::Zero();  // m³
-  // Where the true surface is, for the added mass's second-order integration (added_mass.hpp):
-  // the foot of the centroid on it, centroid + surface_depth × normal (> 0: the centroid lies
-  // inside the body), and the patch's moments ∬ q n dS (m³, m⁴) and ∬ q (r − centroid) × n dS
-  // (m⁴, m⁵) for q = u, v, u², v², uv, u = (r − foot)·t1, v = (r − foot)·t2. All zero (unknown)
-  // for a mesh made elsewhere: the potential is then taken constant over the patch.
-  double surface_depth = 0.0;                                         // m
-  SurfaceMoments surface_vector_moments = zero_surface_moments();
-  SurfaceMoments surface_moment_moments = zero_surface_moments();
   bool triangle = false;                                     // two corners coincide
 };
 

@@ -1,7 +1,6 @@
 // VEHICLE (Appendix E): stations, section angles, corners, pitch and wall, one ring at a time.
 #include "model/geometry/panelizer.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -159,24 +158,29 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   return place_mesh(body_frame_mesh(vehicle, profile), vehicle, profile);
 }
 
-BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile) {
-  validate(vehicle);
+CornerGrid surface_corner_grid(const Vehicle& vehicle, const Profile& profile) {
   const int nt = vehicle.nt, nx = vehicle.nx;
   const std::vector<double> xs = cosine_stations(profile.x_begin(), profile.x_end(), nx);
   const std::vector<double> phi = section_angles(profile.axis_ratio(), nt);
-
-  // Corner grid in the body frame: ring k (station xs[k]), angle l; the end stations are poles.
-  // The corners start on the true surface and are then moved out so that the panels straddle
-  // it (true_surface.hpp: the cure for the panels' sagitta, docs/biem.md).
-  CornerGrid body{nt, nx, std::vector<Eigen::Vector3d>((nx + 1) * (nt + 1))};
+  // Ring k (station xs[k]), angle l; the end stations are poles.
+  CornerGrid grid{nt, nx, std::vector<Eigen::Vector3d>((nx + 1) * (nt + 1))};
   for (int k = 0; k <= nx; ++k) {
     const double a = (k == 0 || k == nx) ? 0.0 : profile.semi_axis_z(xs[k]);
     const double b = a / profile.axis_ratio();
     for (int l = 0; l <= nt; ++l) {
       const int ll = l == nt ? 0 : l;  // the seam shares its corners exactly
-      body.at(k, l) = Eigen::Vector3d(xs[k], b * std::sin(phi[ll]), a * std::cos(phi[ll]));
+      grid.at(k, l) = Eigen::Vector3d(xs[k], b * std::sin(phi[ll]), a * std::cos(phi[ll]));
     }
   }
+  return grid;
+}
+
+BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile) {
+  validate(vehicle);
+  const int nt = vehicle.nt, nx = vehicle.nx;
+  // The corners start on the true surface and are then moved out so that the panels straddle
+  // it (true_surface.hpp: the cure for the panels' sagitta, docs/biem.md).
+  CornerGrid body = surface_corner_grid(vehicle, profile);
   const CornerGrid on_surface = body;
   offset_to_collocate_on_surface(profile, body);
   straddle_surface(on_surface, body);
@@ -185,25 +189,12 @@ BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile) {
   out.nx = nx;
   out.pivot = vehicle.pivot;
   out.patches.reserve(static_cast<std::size_t>(nt) * nx);
-  out.depths.reserve(out.patches.capacity());
-  out.moments.reserve(out.patches.capacity());
-  for (int k = 0; k < nx; ++k) {
-    for (int l = 0; l < nt; ++l) {
-      const std::array<Eigen::Vector3d, 4> patch{on_surface.at(k, l), on_surface.at(k + 1, l),
-                                                 on_surface.at(k + 1, l + 1),
-                                                 on_surface.at(k, l + 1)};
-      out.patches.push_back(surface_patch(profile, patch, out.pivot));
-      // The panel as place_mesh makes it (unpitched), its centroid's foot on the true surface.
-      const Panel p =
-          make_panel({body.at(k, l), body.at(k + 1, l), body.at(k + 1, l + 1), body.at(k, l + 1)});
-      double radius = 0.0;
-      for (const Eigen::Vector3d& c : p.corners) radius = std::max(radius, (c - p.centroid).norm());
-      const double depth = depth_below_surface(profile, p.centroid, p.normal, radius);
-      out.depths.push_back(depth);
-      out.moments.push_back(surface_patch_moments(profile, patch, p.centroid + depth * p.normal,
-                                                  p.t1, p.t2, out.pivot));
-    }
-  }
+  for (int k = 0; k < nx; ++k)
+    for (int l = 0; l < nt; ++l)
+      out.patches.push_back(surface_patch(profile,
+                                          {on_surface.at(k, l), on_surface.at(k + 1, l),
+                                           on_surface.at(k + 1, l + 1), on_surface.at(k, l + 1)},
+                                          out.pivot));
   out.corners = std::move(body.corner);
   return out;
 }
@@ -234,13 +225,6 @@ Mesh place_mesh(const BodyFrameMesh& body, const Vehicle& vehicle, const Profile
       p.surface_area = patch.area;
       p.surface_vector = rot * patch.vector;
       p.surface_moment = rot * patch.moment - (p.centroid - pivot).cross(p.surface_vector);
-      const std::size_t i = static_cast<std::size_t>(k) * nt + l;
-      p.surface_depth = body.depths[i];
-      for (std::size_t e = 0; e < 5; ++e) {
-        p.surface_vector_moments[e] = rot * body.moments[i].vector[e];
-        p.surface_moment_moments[e] =
-            rot * body.moments[i].moment[e] - (p.centroid - pivot).cross(p.surface_vector_moments[e]);
-      }
       panels.push_back(p);
     }
   }

@@ -36,6 +36,11 @@ Mesh panelize(const Vehicle& vehicle);
 // panelize = place_mesh(body_frame_mesh(·), ·), to the last bit.
 Mesh panelize(const Vehicle& vehicle, const Profile& profile);
 
+// The corner grid on the true surface in the body frame, (nx + 1) x (nt + 1): cosine_stations
+// along, section_angles around (the inscribed grid body_frame_mesh starts from). The vehicle is
+// not validated here.
+CornerGrid surface_corner_grid(const Vehicle& vehicle, const Profile& profile);
+
 // Everything about a vehicle's mesh that does not depend on where it is placed: the corners in
 // the body frame (ring by ring, (nx + 1) x (nt + 1), moved to straddle the true surface) and
 // each panel's true patch (area, vector area, moment about the pivot, in the body frame). Most
@@ -46,10 +51,6 @@ struct BodyFrameMesh {
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> corners;
   std::vector<SurfacePatch> patches;  // panel k * nt + l
-  // Per panel, for the added mass's integration: its centroid's depth below the true surface
-  // along its normal, and its patch's moments about that foot (about the pivot for the moment's).
-  std::vector<double> depths;
-  std::vector<PatchMoments> moments;
 };
 BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile);
 

@@ -34,18 +34,14 @@ Vector3d onto_section(const Profile& profile, const Vector3d& p) {
   return {p.x(), s * p.y(), s * p.z()};
 }
 
-// The point (i, j) of the m x m cut of the bilinear patch through c, onto the surface.
-Vector3d piece_corner(const Profile& profile, const std::array<Vector3d, 4>& c, int m, int i,
-                      int j) {
-  const double u = static_cast<double>(i) / m, v = static_cast<double>(j) / m;
-  const Vector3d bilinear =
-      (1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] + (1 - u) * v * c[3];
-  return onto_section(profile, bilinear);
-}
-
 SurfacePatch projected_patch(const Profile& profile, const std::array<Vector3d, 4>& c,
                              const Vector3d& about, int m) {
-  auto point = [&](int i, int j) { return piece_corner(profile, c, m, i, j); };
+  auto point = [&](int i, int j) {
+    const double u = static_cast<double>(i) / m, v = static_cast<double>(j) / m;
+    const Vector3d bilinear =
+        (1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] + (1 - u) * v * c[3];
+    return onto_section(profile, bilinear);
+  };
   SurfacePatch out;
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < m; ++j) {
@@ -64,62 +60,7 @@ SurfacePatch projected_patch(const Profile& profile, const std::array<Vector3d, 
   return out;
 }
 
-// The moments of one flat triangle (a, b, c): its vector area times the mean of q, and the mean
-// of q (r − about) crossed with it, by the degree-3 rule of Strang and Fix (the centroid with
-// weight −27/48, the points (3/5, 1/5, 1/5) with 25/48).
-void add_triangle_moments(const Vector3d& a, const Vector3d& b, const Vector3d& c,
-                          const Vector3d& foot, const Vector3d& t1, const Vector3d& t2,
-                          const Vector3d& about, PatchMoments& out) {
-  const Vector3d area_vector = 0.5 * (b - a).cross(c - a);
-  auto add = [&](const Vector3d& r, double w) {
-    const double u = (r - foot).dot(t1), v = (r - foot).dot(t2);
-    const double q[5] = {u, v, u * u, v * v, u * v};
-    for (int e = 0; e < 5; ++e) {
-      out.vector[static_cast<std::size_t>(e)] += w * q[e] * area_vector;
-      out.moment[static_cast<std::size_t>(e)] += w * q[e] * (r - about).cross(area_vector);
-    }
-  };
-  add((a + b + c) / 3.0, -27.0 / 48.0);
-  add(0.6 * a + 0.2 * b + 0.2 * c, 25.0 / 48.0);
-  add(0.2 * a + 0.6 * b + 0.2 * c, 25.0 / 48.0);
-  add(0.2 * a + 0.2 * b + 0.6 * c, 25.0 / 48.0);
-}
-
-PatchMoments projected_moments(const Profile& profile, const std::array<Vector3d, 4>& c,
-                               const Vector3d& foot, const Vector3d& t1, const Vector3d& t2,
-                               const Vector3d& about, int m) {
-  PatchMoments out;
-  for (int i = 0; i < m; ++i) {
-    for (int j = 0; j < m; ++j) {
-      const Vector3d p00 = piece_corner(profile, c, m, i, j),
-                     p10 = piece_corner(profile, c, m, i + 1, j),
-                     p11 = piece_corner(profile, c, m, i + 1, j + 1),
-                     p01 = piece_corner(profile, c, m, i, j + 1);
-      add_triangle_moments(p00, p10, p11, foot, t1, t2, about, out);  // as projected_patch
-      add_triangle_moments(p00, p11, p01, foot, t1, t2, about, out);
-    }
-  }
-  return out;
-}
-
 }  // namespace
-
-PatchMoments surface_patch_moments(const Profile& profile, const std::array<Vector3d, 4>& corners,
-                                   const Vector3d& foot, const Vector3d& t1, const Vector3d& t2,
-                                   const Vector3d& about) {
-  const PatchMoments fine = projected_moments(profile, corners, foot, t1, t2, about, 4);
-  const PatchMoments coarse = projected_moments(profile, corners, foot, t1, t2, about, 2);
-  // The flat pieces' error in these moments falls as m^-2, not m^-4 as the vector area's does
-  // (measured on the sphere against an 8 x 8 Gauss rule over each patch, m = 2 to 16: with
-  // (16 P4 − P2)/15 the 24 x 24 moments were off by 1e-6 m³ and the exact potential integrated
-  // to −0.044 %; with (4 P4 − P2)/3 by 2e-8 m³ and −0.006 %, the same as from m = 8 and 16).
-  PatchMoments out;
-  for (std::size_t e = 0; e < 5; ++e) {
-    out.vector[e] = (4.0 * fine.vector[e] - coarse.vector[e]) / 3.0;
-    out.moment[e] = (4.0 * fine.moment[e] - coarse.moment[e]) / 3.0;
-  }
-  return out;
-}
 
 SurfacePatch surface_patch(const Profile& profile, const std::array<Vector3d, 4>& corners,
                            const Vector3d& about) {

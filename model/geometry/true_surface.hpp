@@ -6,7 +6,6 @@
 #include <array>
 #include <vector>
 
-#include "model/geometry/panel_frame.hpp"
 #include "model/geometry/profile.hpp"
 
 namespace tl::model {
@@ -71,20 +70,5 @@ struct SurfacePatch {
 // exactly zero (Panel::surface_vector, surface_moment).
 SurfacePatch surface_patch(const Profile& profile, const std::array<Eigen::Vector3d, 4>& corners,
                            const Eigen::Vector3d& about);
-
-// The same patch's moments in the coordinates u = (r − foot)·t1, v = (r − foot)·t2 of the
-// plane through `foot` spanned by the unit vectors t1, t2: ∬ q n dS and ∬ q (r − about) × n dS
-// for q = u, v, u², v², uv (Panel::surface_vector_moments, surface_moment_moments), over the
-// same pieces as surface_patch: each flat triangle's integral is exact for q (a cubic rule, the
-// moment's integrand being cubic), and the m = 2 and 4 sums are Richardson-combined for an
-// error in m^-2, (4 P₄ − P₂)/3 (true_surface.cpp says why not surface_patch's m^-4).
-struct PatchMoments {
-  SurfaceMoments vector = zero_surface_moments();
-  SurfaceMoments moment = zero_surface_moments();
-};
-PatchMoments surface_patch_moments(const Profile& profile,
-                                   const std::array<Eigen::Vector3d, 4>& corners,
-                                   const Eigen::Vector3d& foot, const Eigen::Vector3d& t1,
-                                   const Eigen::Vector3d& t2, const Eigen::Vector3d& about);
 
 }  // namespace tl::model

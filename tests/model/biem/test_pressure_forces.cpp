@@ -47,11 +47,7 @@ TEST(PressureForces, AConstantPressureGivesNoForceNoMomentAndNoAddedMass) {
   EXPECT_NEAR(loads.cp(0), 1.0 - 2.89, 1e-12);
   EXPECT_LT(loads.force.norm(), 1e-13 * q * area);
   EXPECT_LT(loads.moment.norm(), 1e-13 * q * area * reach);
-  // A potential constant on the true surface (the centroids' values minus δ ∂φ/∂n).
-  Eigen::MatrixXd phi = Eigen::MatrixXd::Ones(mesh.size(), 6);
-  const Eigen::MatrixXd normals = generalized_normals(mesh);
-  for (int i = 0; i < mesh.size(); ++i) phi.row(i) -= mesh.panel(i).surface_depth * normals.row(i);
-  const Matrix6 m = added_mass(mesh, phi, density);
+  const Matrix6 m = added_mass(mesh, Eigen::MatrixXd::Ones(mesh.size(), 6), density);
   EXPECT_LT(m.cwiseAbs().maxCoeff(), 1e-13 * density * area * reach * reach);
 }
 
