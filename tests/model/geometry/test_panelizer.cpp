@@ -234,3 +234,38 @@ TEST(Panelizer, RefusesInvalidVehicles) {
   v.placement.gap_over_d = 0.5;
   EXPECT_THROW(panelize(v), tl::InputError);  // both placements
 }
+
+// surface_corner_grid is where body_frame_mesh starts (and bench_added_mass_accuracy builds its
+// other meshes from): every corner on the true section at its cosine station and equal-chord
+// angle, the poles on the axis, the seam sharing its corners. A corner off its station or angle,
+// or a section in the wrong axes (b along y), fails it.
+TEST(Panelizer, SurfaceCornerGridLiesOnTheSectionsAtTheStationsAndAngles) {
+  Vehicle v;
+  v.shape = Spheroid{4.0, 1.0};
+  v.section = Section::elliptic;
+  v.axis_ratio = 0.5;  // a/b: the vertical semi-axis a (along z) half the b along y
+  v.pivot = Eigen::Vector3d(2.0, 0.0, 0.0);
+  v.nt = 24;
+  v.nx = 30;
+  const Profile profile(v);
+  const CornerGrid g = surface_corner_grid(v, profile);
+  const std::vector<double> xs = cosine_stations(profile.x_begin(), profile.x_end(), v.nx);
+  const std::vector<double> phi = section_angles(profile.axis_ratio(), v.nt);
+  ASSERT_EQ(g.corner.size(), static_cast<std::size_t>((v.nx + 1) * (v.nt + 1)));
+  for (int k = 0; k <= v.nx; ++k) {
+    const double a = profile.semi_axis_z(xs[k]), b = profile.semi_axis_y(xs[k]);
+    for (int l = 0; l <= v.nt; ++l) {
+      const Eigen::Vector3d& c = g.at(k, l);
+      EXPECT_EQ(c.x(), xs[k]);
+      if (k == 0 || k == v.nx) {
+        EXPECT_EQ(c.y(), 0.0);
+        EXPECT_EQ(c.z(), 0.0);
+        continue;
+      }
+      const double angle = phi[l == v.nt ? 0 : l];
+      EXPECT_NEAR(c.y(), b * std::sin(angle), 1e-14);
+      EXPECT_NEAR(c.z(), a * std::cos(angle), 1e-14);
+    }
+    EXPECT_EQ(g.at(k, v.nt), g.at(k, 0));
+  }
+}
