@@ -5,8 +5,9 @@
 // ρV unbounded; the image series of tests/model/reference/sphere_wall.hpp with the wall at gap/D
 // 0.5) and Cs against the series, solved through predict() on meshes that differ from the
 // panelizer's in one thing each; then the panelizer's error split into its parts; --csdl the
-// same variants' Cs for the CSDL 666. docs/biem.md, "The sphere's added mass against
-// Capytaine's", keeps the tables. --export writes a mesh for bench/model/capytaine_on_mesh.py.
+// same variants' Cs for the CSDL 666 and the L/D 6 spheroid near the wall, and its k1, k2.
+// docs/biem.md, "The sphere's added mass against Capytaine's", keeps the tables. --export writes a
+// mesh for bench/model/capytaine_on_mesh.py.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +28,9 @@
 #include "model/io/vehicle_file.hpp"
 #include "model/prediction/prediction.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
+#include "tests/model/reference/lamb.hpp"
 #include "tests/model/reference/sphere_wall.hpp"
+#include "tests/model/reference/spheroid_values.hpp"
 
 namespace {
 
@@ -35,9 +38,9 @@ using namespace tl::model;
 using Eigen::Vector3d;
 
 constexpr double kRadius = 0.5;
-constexpr double kGap = 0.5;          // gap/D of the wall case, as capytaine_sphere.py's
-constexpr double kCsdlGap = 0.2;      // the CSDL's converged Cs there, docs/biem.md
-constexpr double kCsdlCs = 0.14916;   // ± 0.00002
+constexpr double kGap = 0.5;         // gap/D of the wall case, as capytaine_sphere.py's
+constexpr double kCsdlGap = 0.2;     // the CSDL's converged Cs there, docs/biem.md
+constexpr double kCsdlCs = 0.14916;  // ± 0.00002
 const Vector3d kCentre(0.5, 0.0, 0.0);
 
 Vehicle sphere(int n, std::optional<double> gap_over_d) {
@@ -115,16 +118,15 @@ Mesh variant_mesh(const Vehicle& v, const Profile& profile, const Variant& var) 
   std::vector<Panel> panels;
   for (int k = 0; k < v.nx; ++k) {
     for (int l = 0; l < v.nt; ++l) {
-      Panel p = make_panel(
-          {grid.at(k, l), grid.at(k + 1, l), grid.at(k + 1, l + 1), grid.at(k, l + 1)});
+      Panel p =
+          make_panel({grid.at(k, l), grid.at(k + 1, l), grid.at(k + 1, l + 1), grid.at(k, l + 1)});
       if (var.foot_collocation)  // in the panel's plane, so the self term stays its principal value
         p.centroid = kCentre + p.normal * p.normal.dot(p.centroid - kCentre);
       if (var.flat_weights) {
         p.surface_area = p.area;  // Mesh then takes area × normal as the vector area
       } else {
         const SurfacePatch s = surface_patch(
-            profile, {on.at(k, l), on.at(k + 1, l), on.at(k + 1, l + 1), on.at(k, l + 1)},
-            v.pivot);
+            profile, {on.at(k, l), on.at(k + 1, l), on.at(k + 1, l + 1), on.at(k, l + 1)}, v.pivot);
         p.surface_area = s.area;
         p.surface_vector = s.vector;
         p.surface_moment = s.moment - (p.centroid - v.pivot).cross(s.vector);
@@ -182,7 +184,7 @@ void print_parts(int n, std::optional<double> gap) {
   std::optional<reference::SphereNearWall> series;
   if (gap) series.emplace(*gap);
   const Eigen::MatrixXd w = surface_weights(mesh);
-  const double rho_v = 1000.0 * profile.volume();
+  const double rho_v = Flow().density * profile.volume();
   for (int axis : {1, 0}) {
     PredictOptions o;
     o.reference = reference_for(profile);
@@ -197,12 +199,13 @@ void print_parts(int n, std::optional<double> gap) {
       at_centroids += exact_potential(series, axis, c) * w(i, axis);
       solved += -p.phi(i) * w(i, axis);  // the motion's potential is the stream's, negated
     }
-    const double k = exact_k(gap), f = -1000.0 / rho_v;
-    std::printf("  %-6s quadrature %+.4f %%, collocation depth %+.4f %%, solve %+.4f %%: total %+.4f %%"
-                " (predict %+.4f %%)\n",
-                axis ? "sway" : "surge", pct(f * on_sphere, k), 100 * f * (at_centroids - on_sphere) / k,
-                100 * f * (solved - at_centroids) / k, pct(f * solved, k),
-                pct(p.added_mass(axis, axis) / rho_v, k));
+    const double k = exact_k(gap), f = -Flow().density / rho_v;
+    std::printf(
+        "  %-6s quadrature %+.4f %%, collocation depth %+.4f %%, solve %+.4f %%: total %+.4f %%"
+        " (predict %+.4f %%)\n",
+        axis ? "sway" : "surge", pct(f * on_sphere, k), 100 * f * (at_centroids - on_sphere) / k,
+        100 * f * (solved - at_centroids) / k, pct(f * solved, k),
+        pct(p.added_mass(axis, axis) / rho_v, k));
   }
 }
 
@@ -223,7 +226,19 @@ std::vector<int> parse_list(const std::string& s) {
   return out;
 }
 
-void print_csdl() {
+// The variants' Cs (and the unbounded k1, k2 against Lamb) for the CSDL 666 at gap/D 0.2 against
+// its converged Cs, and for the L/D 6 spheroid at gap/D 0.1 against the MFS table.
+void print_bodies() {
+  auto rows = [](const Vehicle& v, double exact_cs) {
+    const Profile profile(v);
+    const double cs = solve(v, profile, panelize(v, profile), 5.0).cs;
+    std::printf("  %-46s Cs %.5f (%+.2f %%)\n", "panelize() itself", cs, pct(cs, exact_cs));
+    for (const Variant& var : variants()) {
+      if (var.foot_collocation || var.far_field_ratio == 0.0) continue;  // sphere-only or ~1e-5
+      const double c = solve(v, profile, variant_mesh(v, profile, var), var.far_field_ratio).cs;
+      std::printf("  %-46s Cs %.5f (%+.2f %%)\n", var.name, c, pct(c, exact_cs));
+    }
+  };
   std::printf("CSDL 666 at gap/D %.1f, Cs against the converged %.5f (docs/biem.md)\n", kCsdlGap,
               kCsdlCs);
   for (auto [nt, nx] : {std::pair{15, 60}, std::pair{24, 48}}) {
@@ -232,14 +247,30 @@ void print_csdl() {
     v.nx = nx;
     v.placement = {};
     v.placement.gap_over_d = kCsdlGap;
-    const Profile profile(v);
     std::printf("%dx%d\n", nt, nx);
-    const double cs = solve(v, profile, panelize(v, profile), 5.0).cs;
-    std::printf("  %-46s Cs %.5f (%+.2f %%)\n", "panelize() itself", cs, pct(cs, kCsdlCs));
+    rows(v, kCsdlCs);
+  }
+  const reference::SpheroidNearWall& ref = reference::kSpheroidNearWall[1];
+  std::printf("L/D %.0f spheroid at gap/D %.1f, Cs against the MFS %.7f\n", ref.l_over_d,
+              ref.gap_over_d, ref.cs);
+  const reference::Lamb lamb = reference::lamb_coefficients(ref.l_over_d / 2, 0.5);
+  for (auto [nt, nx] : {std::pair{16, 60}, std::pair{40, 80}}) {
+    Vehicle v;
+    v.shape = Spheroid{ref.l_over_d, 1.0};
+    v.pivot = Vector3d(ref.l_over_d / 2, 0.0, 0.0);
+    v.nt = nt;
+    v.nx = nx;
+    v.placement.gap_over_d = ref.gap_over_d;
+    std::printf("%dx%d\n", nt, nx);
+    rows(v, ref.cs);
+    v.placement = {};
+    const Profile profile(v);
     for (const Variant& var : variants()) {
-      if (var.foot_collocation || var.far_field_ratio == 0.0) continue;  // sphere-only or ~1e-5
-      const double c = solve(v, profile, variant_mesh(v, profile, var), var.far_field_ratio).cs;
-      std::printf("  %-46s Cs %.5f (%+.2f %%)\n", var.name, c, pct(c, kCsdlCs));
+      if (var.foot_collocation || var.far_field_ratio == 0.0) continue;
+      const Solved s = solve(v, profile, variant_mesh(v, profile, var), 5.0);
+      // Unbounded: surge is k1 (along the axis), sway k2 (across it).
+      std::printf("  %-46s unbounded k1 %+.3f %%, k2 %+.3f %%\n", var.name, pct(s.surge, lamb.k1),
+                  pct(s.sway, lamb.k2));
     }
   }
 }
@@ -267,12 +298,14 @@ int main(int argc, char** argv) try {
       export_straddle = std::stod(argv[++i]);
       export_path = argv[++i];
     } else {
-      std::fprintf(stderr,
-                   "usage: bench_added_mass_accuracy [--panels N,N,..] [--unbounded | --wall]\n"
-                   "         [--csdl] [--reference] [--export STRADDLE FILE]\n"
-                   "  --reference: the exact sway added mass over rho V, unbounded and at gap/D 0.5\n"
-                   "  --export: the first count's mesh (corners 0 on the sphere .. 1 centroids on it,\n"
-                   "            0.5 the panelizer's; flat weights), for capytaine_on_mesh.py\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_added_mass_accuracy [--panels N,N,..] [--unbounded | --wall]\n"
+          "         [--csdl] [--reference] [--export STRADDLE FILE]\n"
+          "  --csdl: the variants' Cs for the CSDL 666 and the L/D 6 spheroid\n"
+          "  --reference: the exact sway added mass over rho V, unbounded and at gap/D 0.5\n"
+          "  --export: the first count's mesh (corners 0 on the sphere .. 1 centroids on it,\n"
+          "            0.5 the panelizer's; flat weights), for capytaine_on_mesh.py\n");
       return 2;
     }
   }
@@ -281,7 +314,7 @@ int main(int argc, char** argv) try {
     return 0;
   }
   if (csdl) {
-    print_csdl();
+    print_bodies();
     return 0;
   }
   if (!export_path.empty()) {
@@ -289,13 +322,20 @@ int main(int argc, char** argv) try {
     const Vehicle v = sphere(n, wall && !unbounded ? std::optional<double>(kGap) : std::nullopt);
     const Profile profile(v);
     const Variant e{"export", export_straddle, true};
-    write_panels(variant_mesh(v, profile, e), export_path);
-    std::printf("wrote %s (%dx%d, straddle %.2f)\n", export_path.c_str(), n, n, export_straddle);
+    const Mesh mesh = variant_mesh(v, profile, e);
+    write_panels(mesh, export_path);
+    std::string where = "unbounded";
+    if (mesh.wall_height())
+      where = std::string("wall at z = -").append(std::to_string(*mesh.wall_height()));
+    std::printf("wrote %s (%dx%d, straddle %.2f, %s; exact k %.12f)\n", export_path.c_str(), n, n,
+                export_straddle, where.c_str(),
+                exact_k(mesh.wall_height() ? std::optional<double>(kGap) : std::nullopt));
     return 0;
   }
-  std::printf("sphere: k - k_exact in %% of k_exact for the sway (A22) and surge (A11) added mass "
-              "(k_exact %.10f unbounded, %.10f at gap/D %.1f), Cs against the series (%.9f)\n",
-              exact_k(std::nullopt), exact_k(kGap), kGap, reference::SphereNearWall(kGap).cs());
+  std::printf(
+      "sphere: k - k_exact in %% of k_exact for the sway (A22) and surge (A11) added mass "
+      "(k_exact %.10f unbounded, %.10f at gap/D %.1f), Cs against the series (%.9f)\n",
+      exact_k(std::nullopt), exact_k(kGap), kGap, reference::SphereNearWall(kGap).cs());
   for (int n : counts) {
     for (int w = 0; w < 2; ++w) {
       if ((w == 0 && !unbounded) || (w == 1 && !wall)) continue;
