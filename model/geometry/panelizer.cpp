@@ -158,24 +158,29 @@ Mesh panelize(const Vehicle& vehicle, const Profile& profile) {
   return place_mesh(body_frame_mesh(vehicle, profile), vehicle, profile);
 }
 
-BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile) {
-  validate(vehicle);
+CornerGrid surface_corner_grid(const Vehicle& vehicle, const Profile& profile) {
   const int nt = vehicle.nt, nx = vehicle.nx;
   const std::vector<double> xs = cosine_stations(profile.x_begin(), profile.x_end(), nx);
   const std::vector<double> phi = section_angles(profile.axis_ratio(), nt);
-
-  // Corner grid in the body frame: ring k (station xs[k]), angle l; the end stations are poles.
-  // The corners start on the true surface and are then moved out so that the panels straddle
-  // it (true_surface.hpp: the cure for the panels' sagitta, docs/biem.md).
-  CornerGrid body{nt, nx, std::vector<Eigen::Vector3d>((nx + 1) * (nt + 1))};
+  // Ring k (station xs[k]), angle l; the end stations are poles.
+  CornerGrid grid{nt, nx, std::vector<Eigen::Vector3d>((nx + 1) * (nt + 1))};
   for (int k = 0; k <= nx; ++k) {
     const double a = (k == 0 || k == nx) ? 0.0 : profile.semi_axis_z(xs[k]);
     const double b = a / profile.axis_ratio();
     for (int l = 0; l <= nt; ++l) {
       const int ll = l == nt ? 0 : l;  // the seam shares its corners exactly
-      body.at(k, l) = Eigen::Vector3d(xs[k], b * std::sin(phi[ll]), a * std::cos(phi[ll]));
+      grid.at(k, l) = Eigen::Vector3d(xs[k], b * std::sin(phi[ll]), a * std::cos(phi[ll]));
     }
   }
+  return grid;
+}
+
+BodyFrameMesh body_frame_mesh(const Vehicle& vehicle, const Profile& profile) {
+  validate(vehicle);
+  const int nt = vehicle.nt, nx = vehicle.nx;
+  // The corners start on the true surface and are then moved out so that the panels straddle
+  // it (true_surface.hpp: the cure for the panels' sagitta, docs/biem.md).
+  CornerGrid body = surface_corner_grid(vehicle, profile);
   const CornerGrid on_surface = body;
   offset_to_collocate_on_surface(profile, body);
   straddle_surface(on_surface, body);
