@@ -13,7 +13,6 @@
 #include "common/number_format.hpp"
 #include "app/vehicle_options.hpp"
 #include "common/error.hpp"
-#include "model/biem/lapack.hpp"
 #include "model/io/mesh_export.hpp"
 #include "model/geometry/mesh_summary.hpp"
 #include "model/geometry/panelizer.hpp"
@@ -91,7 +90,6 @@ std::string with_error(double v, const tl::model::ErrorEstimate& e) {
 
 void run_predict(const PredictCli& o) {
   using namespace tl::model;
-  load_lapack_ahead();  // beside the reading and meshing below
   const Vehicle v = o.vehicle.load();
   const double u = v.unit_to_m;
 
@@ -175,7 +173,8 @@ void run_predict(const PredictCli& o) {
     }
     j["added_mass_error"] = am_error;
     j["residual"] = p.residual;
-    j["rcond"] = p.rcond;
+    // null: not estimated (GMRES, which refuses a system it cannot solve by its iterations).
+    j["rcond"] = p.rcond > 0.0 ? nlohmann::json(p.rcond) : nlohmann::json(nullptr);
     j["timing_s"] = {
         {"assemble", p.timing.assemble}, {"solve", p.timing.solve}, {"post", p.timing.post}};
     if (!o.vtk.empty()) j["vtk"] = o.vtk;
@@ -231,8 +230,10 @@ void run_predict(const PredictCli& o) {
       std::printf(" %11s", format_significant(p.added_mass(r, k), 5).c_str());
     std::cout << '\n';
   }
-  std::printf("\n  residual %.2e   rcond %.3g   time: assemble %.3f s, solve %.3f s, post %.3f s\n",
-              p.residual, p.rcond, p.timing.assemble, p.timing.solve, p.timing.post);
+  const std::string rcond =
+      p.rcond > 0.0 ? format_significant(p.rcond, 3) : std::string("not estimated (GMRES)");
+  std::printf("\n  residual %.2e   rcond %s   time: assemble %.3f s, solve %.3f s, post %.3f s\n",
+              p.residual, rcond.c_str(), p.timing.assemble, p.timing.solve, p.timing.post);
   if (!o.vtk.empty())
     std::cout << "  wrote " << o.vtk << " (VTK: phi, speed, Cp per panel, in " << v.length_unit
               << ")\n";

@@ -29,6 +29,7 @@ add_library(tl_model STATIC
   biem/mirror_symmetry.cpp
   biem/openmp_policy.cpp
   biem/pressure_forces.cpp
+  biem/row_product.cpp
   biem/solver.cpp
   biem/surface_velocity.cpp
   biem/system_matrix.cpp

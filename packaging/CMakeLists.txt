@@ -106,10 +106,10 @@ The package holds the command-line program tunnellab, the window
 tunnellab-gui, the example vehicles, rig, calibration schedule and session
 scripts in /usr/share/tunnellab/examples, and the documentation.]=])
 # Depends from the libraries the programs link (Qt, Qwt, comedilib, SQLite...); SQLiteCpp is a
-# static library in Debian and needs no package at run time. OpenBLAS is opened with dlopen
-# (model/biem/lapack.hpp), which dpkg-shlibdeps cannot see: named here.
+# static library in Debian and needs no package at run time. OpenBLAS is not among them: the
+# programs solve by GMRES, and only the dense LU, which none of them asks for (the tests and
+# bench_biem do), opens it (model/biem/lapack.hpp).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libopenblas0-openmp")
 set(CPACK_STRIP_FILES ON)
 # The Debian changelog belongs in the package only: it is a component that `cmake --install`
 # leaves out (EXCLUDE_FROM_ALL) and the one package gathers with the rest.

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "common/coefficients.hpp"
-#include "model/biem/lapack.hpp"
 #include "model/geometry/panelizer.hpp"
 #include "model/geometry/placement.hpp"
 #include "model/prediction/discretization_error.hpp"
@@ -20,9 +19,7 @@ Predictor::Predictor(model::Vehicle vehicle, int nt, int nx)
         return vehicle;
       }()),
       profile_(vehicle_),
-      meshes_(vehicle_, profile_) {
-  model::load_lapack_ahead();  // its first prediction need not wait for OpenBLAS
-}
+      meshes_(vehicle_, profile_) {}
 
 std::vector<double> prediction_curve_gaps(double lo, double hi, int n) {
   std::vector<double> gaps;

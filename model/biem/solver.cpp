@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "model/biem/lapack.hpp"
+#include "model/biem/row_product.hpp"
 #include "model/biem/system_matrix.hpp"
 #include "model/biem/openmp_policy.hpp"
 
@@ -52,14 +53,9 @@ void check_finite(const Matrix& m, const char* what) {
                          " contains NaN or infinity (a degenerate panel or a bad input)");
 }
 
-// w = a v through OpenBLAS's dgemm (threaded, the CPU's kernels): 2-3x Eigen's own product for
-// the tall, narrow v of GMRES. The row-major a is the column-major aᵀ, hence "T".
+// w = a v (row_product.hpp: this, not OpenBLAS's dgemm, so that GMRES needs no OpenBLAS).
 void product(const SystemMatrix& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w) {
-  const int m = static_cast<int>(a.rows()), n = static_cast<int>(v.cols()),
-            k = static_cast<int>(a.cols());
-  const double one = 1.0, zero = 0.0;
-  w.resize(m, n);
-  lapack().dgemm("T", "N", &m, &n, &k, &one, a.data(), &k, v.data(), &k, &zero, w.data(), &m, 1, 1);
+  multiply(a, v, w);
 }
 
 }  // namespace
@@ -239,7 +235,7 @@ SolveResult SizedSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) 
 }
 
 std::shared_ptr<const LinearSolver> default_solver() {
-  static const auto solver = std::make_shared<const SizedSolver>();
+  static const auto solver = std::make_shared<const GmresSolver>(1e-10, 100);
   return solver;
 }
 

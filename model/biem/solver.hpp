@@ -55,16 +55,15 @@ class GmresSolver : public LinearSolver {
   int max_iterations_;
 };
 
-// LU below `gmres_from` unknowns, GMRES (1e-10) from there: GMRES's ~10 iterations of O(N² m)
-// pass LU's O(N³) between 450 unknowns (GMRES 1.3x faster at rest, equal at load average 8.4)
-// and 1035 (2.4-2.6x at rest), measured side by side by bench_biem ("half systems"). Below 1000
-// the LU's few milliseconds buy its condition estimate for the thesis's 900-panel meshes.
-// A tolerance of 1e-10 changes Cs, Cm and the added mass by ~1e-11 relative (tested). LU refuses
-// an ill-conditioned system by its rcond; GMRES has none (rcond 0, "unknown"), so a system that
-// needs more than 100 iterations, ten times a well-conditioned one's, is refused instead.
+// LU below `gmres_from` unknowns, GMRES (1e-10) from there, for a caller who wants LU's
+// condition estimate on small systems. GMRES's ~10 iterations of O(N² m) pass LU's O(N³) from
+// 450 unknowns (1.6x at 450, 2.8-4.6x at 1035, 3.4-3.6x at 2450, at rest, bench_biem "half
+// systems", the product row_product.hpp's), and below that a first LU in a process costs more
+// than the solve: OpenBLAS's loading (6-7 ms) and first call (6-8 ms of page faults). A
+// tolerance of 1e-10 changes Cs, Cm and the added mass by ~1e-11 relative (tested).
 class SizedSolver : public LinearSolver {
  public:
-  explicit SizedSolver(long gmres_from = 1000) : gmres_from_(gmres_from) {}
+  explicit SizedSolver(long gmres_from) : gmres_from_(gmres_from) {}
   std::string name() const override;
   SolveResult solve(const SystemMatrix& a, const Eigen::MatrixXd& b) const override;
 
@@ -74,7 +73,10 @@ class SizedSolver : public LinearSolver {
   GmresSolver gmres_{1e-10, 100};
 };
 
-// The SizedSolver with the measured threshold.
+// GMRES (1e-10, at most 100 iterations) at every size: faster than LU from 450 unknowns, and
+// never slower below, where LU would first load OpenBLAS (the reasons above). LU refuses an
+// ill-conditioned system by its rcond; GMRES has none (rcond 0, "not estimated"), so a system
+// that needs more than 100 iterations, ten times a well-conditioned one's, is refused instead.
 std::shared_ptr<const LinearSolver> default_solver();
 
 // Relative residual ||A x − b|| / ||b||, the largest over the columns.

@@ -2,6 +2,8 @@
 // the same answer as the full dense system (φ, Cs, Cm, added mass) to 1e-9.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <Eigen/Geometry>
 #include <numbers>
 
@@ -33,9 +35,12 @@ struct Pair {
   Prediction fast, exact;
 };
 
+// Both by the dense LU, so that the comparison is of the split alone (the default GMRES would
+// add its 1e-10 tolerance to each path).
 Pair both_paths(const Mesh& mesh, const Flow& flow, const Reference& reference) {
   PredictOptions o;
   o.reference = reference;
+  o.solver = std::make_shared<DenseLuSolver>();
   Pair out;
   out.fast = predict(mesh, flow, o);
   o.mirror_symmetry = false;

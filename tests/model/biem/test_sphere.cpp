@@ -64,7 +64,9 @@ TEST(Sphere, PotentialAndSurfaceSpeedMatchTheExactSolutionAndConvergeAtSecondOrd
   // the pre-asymptotic part (test_biem_convergence_heavy fits the order on finer meshes).
   EXPECT_GT(ec.speed / ef.speed, 1.8);
   EXPECT_GT(ec.phi / ef.phi, 1.8);
-  EXPECT_LT(pf.residual, 1e-12);  // LU on a well-conditioned matrix: rounding level
+  // The default solver takes GMRES at this size, which stops once every column is below 1e-10
+  // of its right-hand side (LU would be at rounding level).
+  EXPECT_LT(pf.residual, 1e-10);
 }
 
 TEST(Sphere, AddedMassIsHalfTheDisplacedMassInEveryDirectionAndRotationAddsNothing) {

@@ -1,5 +1,6 @@
-// The engine's matrix storage and OpenBLAS opened at run time: values as Eigen's own matrix
-// would hold them, storage where the huge pages need it, the same answers loaded ahead.
+// The engine's matrix storage, its product with a few vectors, and OpenBLAS opened at run time:
+// values as Eigen's own matrix would hold them, storage where the huge pages need it, the same
+// answers as Eigen's own product and LU.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -7,6 +8,7 @@
 #include <utility>
 
 #include "model/biem/lapack.hpp"
+#include "model/biem/row_product.hpp"
 #include "model/biem/solver.hpp"
 #include "model/biem/system_matrix.hpp"
 
@@ -54,18 +56,32 @@ TEST(SystemMatrix, HoldsCopiesMovesAndAssignmentsAsARowMajorEigenMatrixWould) {
   EXPECT_EQ(sum.cwiseAbs().sum(), 0.0);
 }
 
-TEST(Lapack, LoadedAheadWhileTheCallerWorksGivesEigensSolution) {
-  load_lapack_ahead();
-  load_lapack_ahead();  // again: nothing more
+TEST(RowProduct, EqualsEigensProductForEveryNumberOfColumns) {
+  // The kernel takes four columns at a time and then the rest (3, 2 or 1): each count, and a
+  // row length that is not a multiple of the vector width. Sums of 301 products of numbers
+  // below 1 in another order: they agree to a few hundred rounding errors, ~1e-13.
+  const Eigen::MatrixXd dense = Eigen::MatrixXd::Random(301, 301);
+  const SystemMatrix a = dense;
+  for (const int m : {1, 2, 3, 4, 5, 7}) {
+    const Eigen::MatrixXd v = Eigen::MatrixXd::Random(301, m);
+    Eigen::MatrixXd w;
+    multiply(a, v, w);
+    ASSERT_EQ(w.rows(), 301);
+    ASSERT_EQ(w.cols(), m);
+    EXPECT_LT((w - dense * v).cwiseAbs().maxCoeff(), 1e-12) << m << " columns";
+  }
+}
+
+TEST(Lapack, OpenedAtFirstUseGivesEigensSolution) {
   const int n = 300;
   Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n);
   a.diagonal().array() += n;  // well conditioned, as a BIE matrix is
   const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
-  // The solver waits for the load under way, then factorizes.
   const SolveResult lu = DenseLuSolver().solve(a, b);
   const Eigen::MatrixXd x = a.partialPivLu().solve(b);
   // Two LU factorizations of a matrix with condition ~1: they agree to rounding, ~1e-15.
   EXPECT_LT((lu.x - x).norm() / x.norm(), 1e-13);
+  EXPECT_GT(lu.rcond, 0.1);
   EXPECT_NE(lapack().dgetrf, nullptr);
 }
 

@@ -186,19 +186,21 @@ TEST(Solver, GmresAgreesWithLuOnTheBieSystem) {
   EXPECT_NEAR(a.coefficients.cs, b.coefficients.cs, 1e-8);
 }
 
-TEST(Solver, SizedSolverTakesGmresFromItsThresholdWithLusAnswer) {
-  // The default solver's GMRES (1e-10) against LU on a sphere near the wall, its threshold put
-  // at 0 so that this small system takes the GMRES path (rcond 0: unknown); at the default
-  // threshold it takes LU (rcond > 0). A residual of 1e-10 on a second-kind system (condition
-  // ~10) moves φ and the integrals of it by ~1e-9 at most; 1e-8 leaves a margin and is still
-  // four orders below the 1e-4 the issue allows an approximation.
+TEST(Solver, DefaultGmresAndSizedSolverGiveLusAnswer) {
+  // The default solver's GMRES (1e-10) against LU on a sphere near the wall (rcond 0: not
+  // estimated), and a SizedSolver that takes LU below its threshold (rcond > 0) and GMRES from
+  // it. A residual of 1e-10 on a second-kind system (condition ~10) moves φ and the integrals
+  // of it by ~1e-9 at most; 1e-8 leaves a margin and is still four orders below the 1e-4 the
+  // issue allows an approximation.
   const Mesh mesh = sphere_mesh(0.5, 12, 12, 0.8);
-  PredictOptions lu = options(), gm = options(), by_default = options();
+  PredictOptions lu = options(), gm = options(), sized_lu = options(), sized_gm = options();
   lu.solver = std::make_shared<DenseLuSolver>();
-  gm.solver = std::make_shared<SizedSolver>(0);
+  sized_lu.solver = std::make_shared<SizedSolver>(1000000);
+  sized_gm.solver = std::make_shared<SizedSolver>(0);
   const Prediction a = predict(mesh, Flow{}, lu), b = predict(mesh, Flow{}, gm);
   EXPECT_EQ(b.rcond, 0.0);
-  EXPECT_GT(predict(mesh, Flow{}, by_default).rcond, 0.01);
+  EXPECT_GT(predict(mesh, Flow{}, sized_lu).rcond, 0.01);
+  EXPECT_EQ(predict(mesh, Flow{}, sized_gm).rcond, 0.0);
   EXPECT_LT(b.residual, 1e-10);
   const double scale = std::abs(a.coefficients.cs) + std::abs(a.coefficients.cm);
   EXPECT_LT(std::abs(a.coefficients.cs - b.coefficients.cs), 1e-8 * scale);
@@ -224,8 +226,13 @@ TEST(Predict, ReportsTimingsResidualAndFiniteResults) {
   EXPECT_GT(p.timing.assemble, 0.0);
   EXPECT_GT(p.timing.solve, 0.0);
   EXPECT_GT(p.timing.post, 0.0);
-  EXPECT_LT(p.residual, 1e-12);  // direct LU: rounding level
-  EXPECT_GT(p.rcond, 0.01);      // the second-kind system is well conditioned
+  EXPECT_LT(p.residual, 1e-10);  // the default GMRES stops below 1e-10 of each right-hand side
+  EXPECT_EQ(p.rcond, 0.0);       // not estimated by GMRES
+  PredictOptions lu = options();
+  lu.solver = std::make_shared<DenseLuSolver>();
+  const Prediction q = predict(sphere_mesh(0.5, 10, 10, 0.9), Flow{}, lu);
+  EXPECT_LT(q.residual, 1e-12);  // direct LU: rounding level
+  EXPECT_GT(q.rcond, 0.01);      // the second-kind system is well conditioned
   EXPECT_TRUE(p.added_mass.allFinite());
   EXPECT_LT((p.added_mass - p.added_mass.transpose()).norm(), 1e-9 * p.added_mass.norm());
 }
