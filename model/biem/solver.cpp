@@ -156,7 +156,10 @@ SolveResult GmresSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) 
     for (const Eigen::Index c : active) {
       const auto k = static_cast<std::size_t>(c);
       const double beta = residual.col(c).norm();
-      basis[k].setZero(n, restart + 1);
+      // Not zeroed: a column is written before it is read, and the ~10 of its 61 that a cycle
+      // uses are all that are touched (zeroing all was 1.6 MB of page faults for 7 right-hand
+      // sides at 480 unknowns: most of a 900-panel prediction's solve in a fresh process).
+      basis[k].resize(n, restart + 1);
       basis[k].col(0) = residual.col(c) / beta;
       hess[k].setZero(restart + 1, restart);
       g[k].setZero(restart + 1);
