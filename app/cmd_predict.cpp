@@ -13,6 +13,7 @@
 #include "common/number_format.hpp"
 #include "app/vehicle_options.hpp"
 #include "common/error.hpp"
+#include "model/biem/system_matrix.hpp"
 #include "model/io/mesh_export.hpp"
 #include "model/geometry/mesh_summary.hpp"
 #include "model/geometry/panelizer.hpp"
@@ -90,6 +91,7 @@ std::string with_error(double v, const tl::model::ErrorEstimate& e) {
 
 void run_predict(const PredictCli& o) {
   using namespace tl::model;
+  use_huge_page_heap();
   const Vehicle v = o.vehicle.load();
   const double u = v.unit_to_m;
 

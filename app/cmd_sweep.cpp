@@ -16,6 +16,7 @@
 #include "app/study_progress.hpp"
 #include "app/study_report.hpp"
 #include "common/error.hpp"
+#include "model/biem/system_matrix.hpp"
 #include "model/geometry/panel_count.hpp"
 #include "study/study_file.hpp"
 #include "study/study_run.hpp"
@@ -77,6 +78,7 @@ struct ScratchNotebook {
 
 void run_sweep(const SweepCli& o) {
   tl::app::exec_mpi_runner_if_launched();
+  tl::model::use_huge_page_heap();
   std::optional<tl::model::PanelCount> panels;
   if (!o.panels.empty()) panels = tl::model::parse_panel_count(o.panels);
   const std::vector<double> gaps = parse_list(o.gaps, "--gap-over-d");

@@ -13,6 +13,7 @@
 #ifdef __linux__
 #include <malloc.h>
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace tl::model {
@@ -111,6 +112,31 @@ KeptBlocks& kept_blocks() {
 }
 
 }  // namespace
+
+void use_huge_page_heap() {
+#if defined(__GLIBC__) && defined(__linux__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    keep_freed_memory();
+    mallopt(M_TOP_PAD, 64 << 20);
+    // A block beyond the heap's free top makes glibc extend it by the pad now; freed, it leaves
+    // the new top, untouched, to be advised (volatile: else the pair is optimized away).
+    const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    void* volatile block = std::malloc(std::size_t{1} << 20);
+    std::free(block);
+    const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const std::uintptr_t begin = round_up(before, kHugePage);
+    if (after <= begin) return;
+    madvise(reinterpret_cast<void*>(begin), after - begin, MADV_HUGEPAGE);
+    // The top below the first whole 2 MB page is not advised: a block over it, never freed and
+    // never touched (so no memory, only addresses), makes the next ones start in advised pages.
+    if (begin > before) {
+      static void* volatile below_the_advised_pages = std::malloc(begin - before);
+      (void)below_the_advised_pages;
+    }
+  });
+#endif
+}
 
 MatrixStorage::MatrixStorage(std::size_t bytes) {
   keep_freed_memory();

@@ -47,6 +47,16 @@ class MatrixStorage {
   std::size_t bytes_ = 0;
 };
 
+// From here on the process's heap grows in steps of 64 MB, each advised for huge pages before
+// anything touches it, and is not given back below 256 MB: the many small blocks of a mesh, its
+// images, the far-field arrays and the solver's bases then fault in 2 MB at a time. A 900-panel
+// `tunnellab predict` took 922 page faults after its matrices had their own huge pages (a fault
+// costs 15–25 µs on the development machine, a virtual one); 10 000 blocks of 300 bytes
+// touched in a fresh process: 907 faults, 9.9 ms, against 682 and 6.0 ms so. For the commands
+// that run the engine, once (later calls do nothing); a hint only: where the kernel has no
+// transparent huge pages, nothing changes.
+void use_huge_page_heap();
+
 // The BIE matrix as it is assembled: row by row, each thread writing whole rows of its own (rows
 // of a column-major matrix written by two threads share cache lines, and a transposing copy of
 // an (N/2)² block cost more than the far-field kernels that fill it). LAPACK and BLAS read it
