@@ -119,19 +119,22 @@ void use_huge_page_heap() {
   std::call_once(once, [] {
     keep_freed_memory();
     mallopt(M_TOP_PAD, 64 << 20);
-    // A block beyond the heap's free top makes glibc extend it by the pad now; freed, it leaves
-    // the new top, untouched, to be advised (volatile: else the pair is optimized away).
-    const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
-    void* volatile block = std::malloc(std::size_t{1} << 20);
-    std::free(block);
-    const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
-    const std::uintptr_t begin = round_up(before, kHugePage);
-    if (after <= begin) return;
-    madvise(reinterpret_cast<void*>(begin), after - begin, MADV_HUGEPAGE);
+    // A block beyond the heap's free top (keepcost) makes glibc extend it by the pad now and
+    // is carved from where the free top begins; freed, it leaves the new top, untouched, to be
+    // advised (volatile: else the pair is optimized away).
+    void* volatile probe = std::malloc(mallinfo2().keepcost + (std::size_t{1} << 20));
+    if (probe == nullptr) return;
+    const auto top = reinterpret_cast<std::uintptr_t>(probe);
+    std::free(probe);
+    const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const std::uintptr_t begin = round_up(top, kHugePage);
+    if (end <= begin) return;
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
     // The top below the first whole 2 MB page is not advised: a block over it, never freed and
     // never touched (so no memory, only addresses), makes the next ones start in advised pages.
-    if (begin > before) {
-      static void* volatile below_the_advised_pages = std::malloc(begin - before);
+    constexpr std::uintptr_t header = 16;  // the next block's own header, before its data
+    if (begin > top + header) {
+      static void* volatile below_the_advised_pages = std::malloc(begin - top - header);
       (void)below_the_advised_pages;
     }
   });

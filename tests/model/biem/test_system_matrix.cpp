@@ -5,6 +5,10 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <utility>
 
 #include "model/biem/lapack.hpp"
@@ -54,6 +58,37 @@ TEST(SystemMatrix, HoldsCopiesMovesAndAssignmentsAsARowMajorEigenMatrixWould) {
   sum.setZero(4, 2);
   EXPECT_EQ(sum.rows(), 4);
   EXPECT_EQ(sum.cwiseAbs().sum(), 0.0);
+}
+
+// The flags of the mapping that holds p, from /proc/self/smaps ("hg": advised for huge pages).
+std::string mapping_flags(const void* p) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    unsigned long begin = 0, end = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> begin >> dash >> end && dash == '-') {
+      inside = at >= begin && at < end;
+      continue;
+    }
+    if (inside && line.rfind("VmFlags:", 0) == 0) return line;
+  }
+  return "";
+}
+
+TEST(SystemMatrix, TheHeapIsAdvisedForHugePagesOnceAsked) {
+  use_huge_page_heap();
+  use_huge_page_heap();  // again: nothing more
+  // A block from the heap's top after the call lies in advised pages: 4 MB, below glibc's mmap
+  // threshold (32 MB once the engine set it) and larger than any block the tests before this
+  // one freed, which a smaller one could reuse from below the top.
+  std::vector<char> block(std::size_t{4} << 20);
+  const std::string flags = mapping_flags(block.data() + block.size() / 2);
+  ASSERT_FALSE(flags.empty()) << "no mapping found for the block";
+  EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
 }
 
 TEST(RowProduct, EqualsEigensProductForEveryNumberOfColumns) {
