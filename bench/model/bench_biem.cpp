@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -62,10 +63,12 @@ Vehicle csdl(int nt, int nx, double gap_over_d) {
   return v;
 }
 
-// The exact dense path the fast ones are measured against: the full system, exact kernels.
+// The exact dense path the fast ones are measured against: the full system, exact kernels,
+// dense LU (the default GMRES's tolerance is one of the approximations measured).
 PredictOptions exact_options(PredictOptions o) {
   o.mirror_symmetry = false;
   o.assembly.far_field_ratio = 0.0;
+  o.solver = std::make_shared<DenseLuSolver>();
   return o;
 }
 
