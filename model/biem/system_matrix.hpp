@@ -15,8 +15,8 @@ using RowMajorMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, E
 // 2 MB pages, 2 MB-aligned and advised (madvise MADV_HUGEPAGE) before anything touches it, so
 // that each 2 MB is one page fault instead of 512; measured in fresh processes, 1.8 MB (a
 // 900-panel CSDL's even half) first touched in 6.5–7.0 ms in 4 KB pages and 0.26–0.33 ms in a
-// huge page, and `bench_biem`'s "first touch", 96 MB on 2 threads, 0.16–0.19 s against
-// 0.02–0.11 s at rest. Such blocks are kept when freed (up to 1 GiB in all) and handed out again
+// huge page, and `bench_biem`'s "first touch", 96 MB on 2 threads, 0.20 s against
+// 0.003–0.007 s at rest. Such blocks are kept when freed (up to 1 GiB in all) and handed out again
 // for a matrix of up to their size and no less than half of it: a sweep's next case, an
 // estimate's coarser mesh, a session's next point find their pages touched already (glibc's
 // aligned blocks were not reused: two 600² matrices a case grew the heap by 4 MB a case, to
@@ -49,18 +49,17 @@ class MatrixStorage {
 
 // From here on the process's heap grows in steps of 64 MB, each advised for huge pages before
 // anything touches it, and is not given back below 256 MB: the many small blocks of a mesh, its
-// images, the far-field arrays and the solver's bases then fault in 2 MB at a time. A 900-panel
-// `tunnellab predict` took 922 page faults after its matrices had their own huge pages (a fault
-// costs 15–25 µs on the development machine, a virtual one); 10 000 blocks of 300 bytes
-// touched in a fresh process: 907 faults, 9.9 ms, against 682 and 6.0 ms so. For the commands
-// that run the engine, once (later calls do nothing); a hint only: where the kernel has no
-// transparent huge pages, nothing changes.
+// images, the far-field arrays and the solver's bases then fault in 2 MB at a time: a 900-panel
+// `tunnellab predict` took 922 page faults after its matrices had their own huge pages, and 282
+// with this (a fault costs 15–25 µs on the development machine, a virtual one). For the
+// commands that run the engine, once (later calls do nothing); a hint only: where the kernel has
+// no transparent huge pages, nothing changes.
 void use_huge_page_heap();
 
 // The BIE matrix as it is assembled: row by row, each thread writing whole rows of its own (rows
 // of a column-major matrix written by two threads share cache lines, and a transposing copy of
-// an (N/2)² block cost more than the far-field kernels that fill it). LAPACK and BLAS read it
-// as the column-major Aᵀ and are asked for the transposed operation, so it is never copied.
+// an (N/2)² block cost more than the far-field kernels that fill it). LAPACK reads it as the
+// column-major Aᵀ and is asked for the transposed operation, so it is never copied.
 // An Eigen::Map over a MatrixStorage (Eigen's own matrices take theirs from malloc, which gives
 // neither the alignment nor the advice in time): it reads and writes like a RowMajorMatrixXd,
 // owns its storage, and its values are unset after resize().
