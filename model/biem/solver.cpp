@@ -53,18 +53,13 @@ void check_finite(const Matrix& m, const char* what) {
                          " contains NaN or infinity (a degenerate panel or a bad input)");
 }
 
-// w = a v (row_product.hpp: this, not OpenBLAS's dgemm, so that GMRES needs no OpenBLAS).
-void product(const SystemMatrix& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w) {
-  multiply(a, v, w);
-}
-
 }  // namespace
 
 double relative_residual(const SystemMatrix& a, const Eigen::MatrixXd& x,
                          const Eigen::MatrixXd& b) {
   double worst = 0.0;
   Eigen::MatrixXd r;
-  product(a, x, r);
+  multiply(a, x, r);  // row_product.hpp: GMRES and the residual need no OpenBLAS
   r -= b;
   for (int c = 0; c < b.cols(); ++c) {
     const double nb = b.col(c).norm();
@@ -87,9 +82,7 @@ SolveResult DenseLuSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b
     return out;
   }
   const LuThreads threads(n);
-  SystemMatrix lu;
-  lu.resize(n, n);
-  lu = a;
+  SystemMatrix lu = a;  // its own huge-page storage, overwritten by the factors
   std::vector<int> pivots(static_cast<std::size_t>(n));
   int info = 0;
   lapack().dgetrf(&n, &n, lu.data(), &n, pivots.data(), &info);
@@ -178,7 +171,7 @@ SolveResult GmresSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) 
         any = any || open[q];
       }
       if (!any) break;
-      product(a, v, w);  // the one pass over A of this iteration
+      multiply(a, v, w);  // the one pass over A of this iteration
       ++done_iterations;
       for (Eigen::Index q = 0; q < na; ++q) {
         if (!open[q]) continue;
@@ -219,7 +212,7 @@ SolveResult GmresSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) 
       out.x.col(active[q]) += scale.cwiseProduct(basis[k].leftCols(s_q) * y);
     }
     out.iterations = done_iterations;
-    product(a, out.x, residual);
+    multiply(a, out.x, residual);
     residual = b - residual;
   }
   check_finite(out.x, "solution");
