@@ -122,12 +122,19 @@ void use_huge_page_heap() {
     // A block beyond the heap's free top (keepcost) makes glibc extend it by the pad now and
     // is carved from where the free top begins; freed, it leaves the new top, untouched, to be
     // advised (volatile: else the pair is optimized away).
-    void* volatile probe = std::malloc(mallinfo2().keepcost + (std::size_t{1} << 20));
+    const std::size_t probe_bytes = mallinfo2().keepcost + (std::size_t{1} << 20);
+    void* volatile probe = std::malloc(probe_bytes);
     if (probe == nullptr) return;
     const auto top = reinterpret_cast<std::uintptr_t>(probe);
     std::free(probe);
     const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
-    const std::uintptr_t begin = round_up(top, kHugePage);
+    // Carving the block, glibc wrote the header of the top left after it just past its end,
+    // before any advice: that touch gave its 2 MB page small pages for good. So the advice
+    // starts at the next whole 2 MB page (from the block's start, it fell inside the first
+    // advised page half the time, by where the heap's random start put the top: 760 page
+    // faults for a 900-panel predict instead of 290).
+    constexpr std::uintptr_t top_header = 32;  // the header and the block's rounding, at most
+    const std::uintptr_t begin = round_up(top + probe_bytes + top_header, kHugePage);
     if (end <= begin) return;
     madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
     // The top below the first whole 2 MB page is not advised: a block over it, never freed and

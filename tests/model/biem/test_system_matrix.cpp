@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <cstdlib>
+#include <malloc.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -89,6 +91,49 @@ TEST(SystemMatrix, TheHeapIsAdvisedForHugePagesOnceAsked) {
   const std::string flags = mapping_flags(block.data() + block.size() / 2);
   ASSERT_FALSE(flags.empty()) << "no mapping found for the block";
   EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
+}
+
+// The kB of huge pages in the mapping that holds p (smaps' AnonHugePages).
+long huge_kb(const void* p) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    unsigned long begin = 0, end = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> begin >> dash >> end && dash == '-') {
+      inside = at >= begin && at < end;
+      continue;
+    }
+    if (inside && line.rfind("AnonHugePages:", 0) == 0) return std::stol(line.substr(14));
+  }
+  return -1;
+}
+
+TEST(SystemMatrix, TheHeapGetsHugePagesWhereverItsTopLies) {
+  std::ifstream policy("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  std::getline(policy, modes);
+  if (modes.empty() || modes.find("[never]") != std::string::npos)
+    GTEST_SKIP() << "transparent huge pages are off on this machine";
+  // The heap's top put 100-356 KB below a 2 MB boundary: there, glibc's write just past the
+  // probe block fell inside the first advised 2 MB page, which then took small pages (the
+  // heap's random start did it in half the runs). The threshold as the engine sets it, so
+  // that the filler comes from the heap.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  constexpr std::uintptr_t two_mb = std::uintptr_t{2} << 20;
+  void* volatile mark = std::malloc(64);
+  const auto at = reinterpret_cast<std::uintptr_t>(mark);
+  const std::uintptr_t gap = (two_mb - at % two_mb) % two_mb;
+  std::vector<char> filler(gap > (356u << 10) ? gap - (256u << 10) : gap + two_mb - (256u << 10));
+  use_huge_page_heap();
+  // The first block after the call starts the first advised 2 MB page; touched (the vector
+  // zeroes it), that page is huge: 2048 kB in the heap, against 0 when it took small pages.
+  std::vector<char> block(std::size_t{1} << 20);
+  EXPECT_GE(huge_kb(block.data()), 2048) << "before the filler, the top was " << gap << " bytes below a 2 MB boundary";
+  std::free(mark);
 }
 
 TEST(RowProduct, EqualsEigensProductForEveryNumberOfColumns) {
