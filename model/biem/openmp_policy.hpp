@@ -9,7 +9,8 @@ namespace tl::model {
 
 // The number of threads worth starting for `work` units of about 100 ns each: one below ~50 µs
 // of work per extra thread (starting and joining a team costs a few µs; on a loaded machine a
-// barrier can cost a time slice), else all of omp_get_max_threads().
+// barrier can cost a time slice), else all of omp_get_max_threads(); one inside a parallel
+// region.
 int threads_for(double work);
 
 }  // namespace tl::model

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <algorithm>
+#include <exception>
 #include <vector>
 
 #include "common/error.hpp"
@@ -107,6 +108,8 @@ SolveResult DenseLuSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b
   return out;
 }
 
+constexpr double kNoiseColumn = 1e-13;
+
 // Restarted GMRES (modified Gram–Schmidt, Givens rotations) run for all right-hand sides at once:
 // each column has its own Krylov basis, but the product with A of all their newest vectors is
 // one matrix–matrix product, which reads A once per iteration instead of once per column.
@@ -122,11 +125,22 @@ SolveResult GmresSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) 
   for (Eigen::Index i = 0; i < n; ++i) scale(i) = scale(i) != 0.0 ? 1.0 / scale(i) : 1.0;
   const int restart = static_cast<int>(std::min<Eigen::Index>(n, 60));
   const Eigen::VectorXd b_norm = b.colwise().norm().transpose();
+  // A column below 1e-13 of the largest is the rounding of a zero (the even part of an odd mode
+  // of a mirrored mesh, a body of revolution's roll: 1e-16 of the others), not a problem of its
+  // own: it is answered by x = 0, its residual measured against the largest column. Iterated to
+  // 1e-10 of itself, such noise kept every column active and set the iteration count.
+  const double largest = b_norm.size() > 0 ? b_norm.maxCoeff() : 0.0;
+  auto reference_norm = [&](Eigen::Index c) {
+    return b_norm(c) > kNoiseColumn * largest ? b_norm(c) : largest;
+  };
   Eigen::MatrixXd residual = b;
   std::vector<Eigen::MatrixXd> basis(static_cast<std::size_t>(m));  // n x (restart + 1) each
   std::vector<Eigen::MatrixXd> hess(static_cast<std::size_t>(m));   // (restart + 1) x restart
   std::vector<Eigen::VectorXd> g(static_cast<std::size_t>(m)), cs(g), sn(g);
-  auto relative = [&](Eigen::Index c, double r) { return b_norm(c) > 0.0 ? r / b_norm(c) : r; };
+  auto relative = [&](Eigen::Index c, double r) {
+    const double ref = reference_norm(c);
+    return ref > 0.0 ? r / ref : r;
+  };
   int done_iterations = 0;
   double worst = 0.0;
   for (;;) {
@@ -217,6 +231,32 @@ SolveResult GmresSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) 
   }
   check_finite(out.x, "solution");
   out.residual = worst;
+  return out;
+}
+
+HalfSolutions solve_side_by_side(const LinearSolver& solver, const SystemMatrix& even_a,
+                                 const Eigen::MatrixXd& even_b, const SystemMatrix& odd_a,
+                                 const Eigen::MatrixXd& odd_b) {
+  HalfSolutions out;
+  std::exception_ptr failed[2];
+  // Both halves together must be worth a second thread (threads_for's 100 ns units, as
+  // multiply() counts a multiply-add); inside the team, threads_for gives each one thread.
+  const double work = static_cast<double>(even_a.size()) * static_cast<double>(even_b.cols()) +
+                      static_cast<double>(odd_a.size()) * static_cast<double>(odd_b.cols());
+  const int threads = std::min(2, threads_for(work / 300.0));
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int half = 0; half < 2; ++half) {
+    try {
+      if (half == 0)
+        out.even = solver.solve(even_a, even_b);
+      else
+        out.odd = solver.solve(odd_a, odd_b);
+    } catch (...) {
+      failed[half] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
   return out;
 }
 

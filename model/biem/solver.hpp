@@ -27,7 +27,7 @@ class LinearSolver {
 };
 
 // LAPACK's dgetrf/dgetrs (OpenBLAS, blocked and threaded), rcond from dgecon: O(N³), robust;
-// the default. Refuses rcond below `min_rcond`.
+// the exact path (tests, bench_biem). Refuses rcond below `min_rcond`.
 class DenseLuSolver : public LinearSolver {
  public:
   explicit DenseLuSolver(double min_rcond = 1e-12) : min_rcond_(min_rcond) {}
@@ -78,6 +78,18 @@ class SizedSolver : public LinearSolver {
 // ill-conditioned system by its rcond; GMRES has none (rcond 0, "not estimated"), so a system
 // that needs more than 100 iterations, ten times a well-conditioned one's, is refused instead.
 std::shared_ptr<const LinearSolver> default_solver();
+
+// The two independent systems of a mirrored mesh (its even and odd halves), solved side by side,
+// one per core, when there are two: each solve's own threads would meet at every iteration's
+// product, which at ~450 unknowns costs nearly what the second core gives (a 900-panel CSDL's
+// two halves, repeated in one process: 1.5 ms side by side against 1.7 ms one after the other).
+// The first failure is thrown after both have finished.
+struct HalfSolutions {
+  SolveResult even, odd;
+};
+HalfSolutions solve_side_by_side(const LinearSolver& solver, const SystemMatrix& even_a,
+                                 const Eigen::MatrixXd& even_b, const SystemMatrix& odd_a,
+                                 const Eigen::MatrixXd& odd_b);
 
 // Relative residual ||A x − b|| / ||b||, the largest over the columns.
 double relative_residual(const SystemMatrix& a, const Eigen::MatrixXd& x,

@@ -118,6 +118,10 @@ void use_huge_page_heap() {
   static std::once_flag once;
   std::call_once(once, [] {
     keep_freed_memory();
+    // One arena for every thread: an OpenMP thread's first block would otherwise open an arena
+    // of its own, in small pages (a GMRES half solved on the second core took ~100 page faults,
+    // 1 ms, there); the engine's threads allocate little, so they hardly contend for it.
+    mallopt(M_ARENA_MAX, 1);
     mallopt(M_TOP_PAD, 64 << 20);
     // A block beyond the heap's free top (keepcost) makes glibc extend it by the pad now and
     // is carved from where the free top begins; freed, it leaves the new top, untouched, to be

@@ -169,8 +169,10 @@ SolveResult solve_potentials(const Mesh& mesh, const WallImages& images,
   }
   timing.assemble = seconds_since(t0);
   t0 = Clock::now();
-  const SolveResult even = solver->solve(system.even.matrix, system.even.rhs);
-  const SolveResult odd = solver->solve(system.odd.matrix, system.odd.rhs);
+  const HalfSolutions halves = solve_side_by_side(*solver, system.even.matrix, system.even.rhs,
+                                                  system.odd.matrix, system.odd.rhs);
+  const SolveResult& even = halves.even;
+  const SolveResult& odd = halves.odd;
   SolveResult both;
   both.x = join_even_odd(*map, even.x, odd.x);
   // The full matrix is block-diagonal in the even/odd basis: its residual and its condition

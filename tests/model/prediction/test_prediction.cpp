@@ -208,6 +208,46 @@ TEST(Solver, DefaultGmresAndSizedSolverGiveLusAnswer) {
   EXPECT_LT((a.added_mass - b.added_mass).norm(), 1e-8 * a.added_mass.norm());
 }
 
+TEST(Solver, GmresAnswersARoundingNoiseColumnByZeroAndSolvesSmallRealOnes) {
+  // A well-conditioned nonsymmetric system and three columns: one of order 1, one of 1e-16 of
+  // it (the even part of an odd mode: rounding of a zero), one of 1e-9 of it (small but real).
+  const int n = 60;
+  Eigen::MatrixXd dense = 0.02 * Eigen::MatrixXd::Random(n, n);
+  dense.diagonal().array() += 2.0;
+  const SystemMatrix a = dense;
+  Eigen::MatrixXd b(n, 3);
+  b.col(0) = Eigen::VectorXd::Random(n);
+  b.col(1) = 1e-16 * Eigen::VectorXd::Random(n);
+  b.col(2) = 1e-9 * Eigen::VectorXd::Random(n);
+  const SolveResult g = GmresSolver(1e-10, 100).solve(a, b);
+  const Eigen::MatrixXd x = dense.partialPivLu().solve(b);
+  EXPECT_EQ(g.x.col(1).cwiseAbs().maxCoeff(), 0.0);  // not iterated: exactly zero
+  // The others to GMRES's 1e-10 of each column's own size (condition ~1: the error is of
+  // the residual's order); the small one is not held to the largest column's scale.
+  EXPECT_LT((g.x.col(0) - x.col(0)).norm(), 1e-9 * x.col(0).norm());
+  EXPECT_LT((g.x.col(2) - x.col(2)).norm(), 1e-9 * x.col(2).norm());
+  // The residual it reports stays below the tolerance: the noise column's, ~1e-16, is
+  // measured against the largest column.
+  EXPECT_LT(g.residual, 1e-10);
+}
+
+TEST(Solver, HalvesSolvedSideBySideEqualEachSolvedAloneAndAFailureIsThrown) {
+  // 200 unknowns and 4 columns a half: enough work for solve_side_by_side to take two threads.
+  const int n = 200;
+  Eigen::MatrixXd even = 0.005 * Eigen::MatrixXd::Random(n, n), odd = even.transpose();
+  even.diagonal().array() += 2.0;
+  odd.diagonal().array() += 3.0;
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 4);
+  const GmresSolver gmres(1e-10, 100);
+  const HalfSolutions both = solve_side_by_side(gmres, even, b, odd, b);
+  // Each half on its own thread runs the same arithmetic as alone: equal to the last bit.
+  EXPECT_EQ(both.even.x, gmres.solve(even, b).x);
+  EXPECT_EQ(both.odd.x, gmres.solve(odd, b).x);
+  Eigen::MatrixXd broken = odd;
+  broken(3, 7) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(solve_side_by_side(gmres, even, b, broken, b), NumericalError);
+}
+
 TEST(Coefficients, SignsFollowTheLabConventions) {
   // A force towards the wall (−z) is suction; a positive My (about +y) lifts the bow.
   const Coefficients c =
