@@ -32,12 +32,25 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP)
 find_package(CLI11 REQUIRED)
-find_package(tomlplusplus REQUIRED)
+# The C libraries every program needs (SQLite, Nettle, comedilib) are linked in from Debian's
+# archives, and toml++'s implementation is compiled here (common/toml_implementation.cpp):
+# each shared library a program loads costs its start-up 0.5-1.5 ms on the 2-core VM (mapping,
+# relocations, page faults), and `tunnellab` reached main() 7 ms after exec, a third of a
+# 900-panel prediction (docs/benchmarks.md). `tunnellab` also links libstdc++ statically
+# (app/CMakeLists.txt); its .deb then depends on glibc and libgomp alone (packaging/copyright
+# names what it contains).
+find_package(tomlplusplus REQUIRED)  # its headers; libtomlplusplus.so is not linked
 find_package(nlohmann_json 3 REQUIRED)
+find_library(TL_SQLITE3_ARCHIVE NAMES libsqlite3.a REQUIRED)
+set(SQLite3_LIBRARY "${TL_SQLITE3_ARCHIVE}" CACHE FILEPATH "SQLite, linked in" FORCE)
 find_package(SQLiteCpp REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
-pkg_check_modules(COMEDI IMPORTED_TARGET comedilib)
+pkg_check_modules(NETTLE REQUIRED nettle)
+find_library(TL_NETTLE_ARCHIVE NAMES libnettle.a HINTS ${NETTLE_LIBRARY_DIRS} REQUIRED)
+pkg_check_modules(COMEDI comedilib)
+if(COMEDI_FOUND)
+  find_library(TL_COMEDI_ARCHIVE NAMES libcomedi.a HINTS ${COMEDI_LIBRARY_DIRS} REQUIRED)
+endif()
 # The BIEM's dense LU: LAPACK on OpenBLAS, its OpenMP build (libopenblas-openmp-dev), so that its
 # threads are the same libgomp pool as the assembly's, never two pools competing for the cores.
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)

@@ -22,6 +22,10 @@ target_link_libraries(tl_study_commands PUBLIC tl_cli_core tl_model tl_study
 add_executable(tunnellab main.cpp ${TL_COMMAND_SOURCES})
 target_link_libraries(tunnellab PRIVATE tl_cli_core tl_study_commands tl_common tl_model
   tl_calibration tl_daq tl_db tl_session tl_study CLI11::CLI11 nlohmann_json::nlohmann_json)
+# libstdc++ and libgcc linked in: loading libstdc++.so was 1.5 ms of every command's start-up
+# (the top CMakeLists.txt). Only here: the programs that load Qt or libmpi share their
+# libstdc++.so, and two copies in one process must not meet.
+target_link_options(tunnellab PRIVATE -static-libstdc++ -static-libgcc)
 
 # tunnellab-mpi: study and sweep on MPI ranks. tunnellab execs it under mpirun or srun, so that
 # libmpi (and the libraries it loads) never slows tunnellab's own start-up (issue 14).

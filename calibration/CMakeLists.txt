@@ -11,5 +11,5 @@ add_library(tl_calibration STATIC
   dynamometer.cpp
   reduction.cpp
   uncertainty_budget.cpp)
-target_link_libraries(tl_calibration PUBLIC tl_common Eigen3::Eigen tomlplusplus::tomlplusplus
+target_link_libraries(tl_calibration PUBLIC tl_common Eigen3::Eigen tl_toml
   nlohmann_json::nlohmann_json PRIVATE tl_sha256)

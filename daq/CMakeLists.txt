@@ -28,7 +28,7 @@ if(COMEDI_FOUND)
   target_link_libraries(tl_daq_comedi_stream PUBLIC tl_common)
 
   target_compile_definitions(tl_daq PUBLIC TL_HAVE_COMEDI=1)
-  target_link_libraries(tl_daq PUBLIC tl_daq_comedi_core tl_daq_comedi_stream PkgConfig::COMEDI)
+  target_link_libraries(tl_daq PUBLIC tl_daq_comedi_core tl_daq_comedi_stream ${TL_COMEDI_ARCHIVE} m)
 else()
   message(STATUS "comedilib not found: tl_daq is built with the mock tunnel only")
 endif()

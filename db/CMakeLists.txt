@@ -15,5 +15,5 @@ add_library(tl_db STATIC
   store.cpp
   store_runs.cpp
   utc_time.cpp)
-target_link_libraries(tl_db PUBLIC tl_common tl_sha256 SQLiteCpp sqlite3
+target_link_libraries(tl_db PUBLIC tl_common tl_sha256 SQLiteCpp SQLite::SQLite3
   nlohmann_json::nlohmann_json)

@@ -40,7 +40,7 @@ add_library(tl_model STATIC
   prediction/sweep.cpp
   prediction/vehicle_prediction.cpp
 )
-target_link_libraries(tl_model PUBLIC tl_common Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_link_libraries(tl_model PUBLIC tl_common Eigen3::Eigen tl_toml)
 # OpenBLAS is opened at first use (biem/lapack.hpp says why), by the path of its SONAME beside
 # the library pkg-config found: the OpenMP build's, which the package depends on.
 get_filename_component(TL_OPENBLAS_DIR "${pkgcfg_lib_OPENBLAS_openblas}" DIRECTORY)

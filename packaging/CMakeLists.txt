@@ -105,10 +105,13 @@ the predicted ones.
 The package holds the command-line program tunnellab, the window
 tunnellab-gui, the example vehicles, rig, calibration schedule and session
 scripts in /usr/share/tunnellab/examples, and the documentation.]=])
-# Depends from the libraries the programs link (Qt, Qwt, comedilib, SQLite...); SQLiteCpp is a
-# static library in Debian and needs no package at run time. OpenBLAS is not among them: the
-# programs solve by GMRES, and only the dense LU, which none of them asks for (the tests and
-# bench_biem do), opens it (model/biem/lapack.hpp).
+# Depends from the shared libraries the programs load (Qt, Qwt, libgomp...). SQLite, Nettle,
+# comedilib, toml++ and SQLiteCpp are linked in (the top CMakeLists.txt says why; copyright
+# names them), so they need no package at run time, except libcomedi0 for what it installs
+# beside its library: the iocard group and the udev rule that give it /dev/comedi*. OpenBLAS is
+# not among them: the programs solve by GMRES, and only the dense LU, which none of them asks
+# for (the tests and bench_biem do), opens it (model/biem/lapack.hpp).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libcomedi0")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_STRIP_FILES ON)
 # The Debian changelog belongs in the package only: it is a component that `cmake --install`

@@ -8,7 +8,7 @@ add_library(tl_study STATIC
   study_table.cpp
 )
 target_link_libraries(tl_study PUBLIC tl_common tl_sha256 tl_model tl_db tl_session
-  nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  nlohmann_json::nlohmann_json tl_toml)
 
 if(MPI_CXX_FOUND)
   add_library(tl_study_mpi STATIC study_mpi.cpp)

@@ -16,6 +16,6 @@ set_tests_properties(app.acquire_and_devices PROPERTIES LABELS unit)
 # would map, transitively. Nor OpenBLAS (opened when a command solves, model/biem/lapack.hpp)
 # or OpenSSL's libcrypto (SHA-256 is Nettle's).
 add_test(NAME app.tunnellab_loads_neither_qt_nor_mpi COMMAND bash -c
-  "libs=$(ldd \"$1\") && echo \"$libs\" && ! grep -Eq 'libQt|libqwt|libmpi|libopenblas|libcrypto' <<< \"$libs\""
+  "libs=$(ldd \"$1\") && echo \"$libs\" && ! grep -Eq 'libQt|libqwt|libmpi|libopenblas|libcrypto|libstdc|libsqlite|libnettle|libcomedi|libtomlplusplus' <<< \"$libs\""
   bash $<TARGET_FILE:tunnellab>)
 set_tests_properties(app.tunnellab_loads_neither_qt_nor_mpi PROPERTIES LABELS unit)

@@ -23,11 +23,15 @@ field() { dpkg-deb --field "$deb" "$1"; }
 [ "$(field Section)" = science ] || fail "Section: $(field Section)"
 # A short description and a long one of several lines.
 [ "$(dpkg-deb --field "$deb" Description | wc -l)" -ge 5 ] || fail "the long description is missing"
-# dpkg-shlibdeps found the libraries the programs link: Qt, Qwt, comedilib, SQLite, Nettle, libgomp
-# (not OpenBLAS, which no program opens: model/biem/lapack.hpp).
+# dpkg-shlibdeps found the shared libraries the programs load: Qt, Qwt, libgomp (not OpenBLAS,
+# which no program opens: model/biem/lapack.hpp); libcomedi0 is named for its udev rule and
+# group. SQLite, Nettle and toml++ are linked in: no package of theirs is needed.
 depends=$(field Depends)
-for package in libqt5widgets5 libqt5svg5 libqwt-qt5-6 libcomedi0 libsqlite3-0 libnettle8 libgomp1; do
+for package in libqt5widgets5 libqt5svg5 libqwt-qt5-6 libcomedi0 libgomp1; do
   grep -qE "(^|, )$package( |,|$)" <<<"$depends" || fail "Depends lacks $package: $depends"
+done
+for package in libsqlite3-0 libnettle8 libtomlplusplus3 libopenblas0; do
+  if grep -qE "(^|, )$package( |,|$)" <<<"$depends"; then fail "Depends has $package: $depends"; fi
 done
 # No maintainer scripts: the iocard group and the udev rule for /dev/comedi* are libcomedi0's.
 if dpkg-deb --ctrl-tarfile "$deb" | tar -t | grep -qE 'postinst|postrm|preinst|prerm'; then

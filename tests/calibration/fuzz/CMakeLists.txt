@@ -10,5 +10,5 @@ foreach(target fuzz_cases_csv fuzz_schedule fuzz_calibration_file)
   tl_fuzz_target(${target})
   target_compile_definitions(${target} PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${target} PRIVATE tl_common tl_sha256 Eigen3::Eigen
-    tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+    tl_toml nlohmann_json::nlohmann_json)
 endforeach()
