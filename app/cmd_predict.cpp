@@ -83,10 +83,11 @@ nlohmann::json estimate_json(const tl::model::ErrorEstimate& e) {
   return j;
 }
 
-// "0.14850 ± 0.00061", or the value alone with the reason its error is missing.
-std::string with_error(double v, const tl::model::ErrorEstimate& e) {
+// "0.14850 ± 0.00061"; the value alone when no error was asked for (--no-estimate), and marked
+// when its estimate failed (the reason is printed below).
+std::string with_error(double v, const tl::model::ErrorEstimate& e, bool estimated) {
   if (e.error) return tl::format_pm(v, *e.error);
-  return format_significant(v, 5) + " (error missing)";
+  return format_significant(v, 5) + (estimated ? " (error missing)" : "");
 }
 
 void run_predict(const PredictCli& o) {
@@ -205,17 +206,23 @@ void run_predict(const PredictCli& o) {
             << " m/s, rho = " << format_significant(flow.density) << " kg/m^3\n";
   std::cout << "  reference     S = " << format_significant(options.reference.frontal_area)
             << " m^2, L = " << format_significant(options.reference.length) << " m\n\n";
-  std::printf("  %-4s %-24s %-4s %-24s\n", "Cs", with_error(c.cs, pe.cs).c_str(), "Cm",
-              with_error(c.cm, pe.cm).c_str());
-  std::printf("  %-4s %-24s %-4s %-24s\n", "Cx", with_error(c.cx, pe.cx).c_str(), "Cz",
-              with_error(c.cz, pe.cz).c_str());
+  const bool estimated = !o.no_estimate;
+  std::printf("  %-4s %-24s %-4s %-24s\n", "Cs", with_error(c.cs, pe.cs, estimated).c_str(), "Cm",
+              with_error(c.cm, pe.cm, estimated).c_str());
+  std::printf("  %-4s %-24s %-4s %-24s\n", "Cx", with_error(c.cx, pe.cx, estimated).c_str(), "Cz",
+              with_error(c.cz, pe.cz, estimated).c_str());
   std::printf("  %-4s %-24s\n", "Cy", format_significant(c.cy, 5).c_str());
   std::cout << "  (Cs > 0: sucked towards the wall; Cm < 0: bow forced towards the wall)\n";
-  std::cout << "  ± is the discretization error: " << pe.method << '\n';
-  for (const auto& [name, e] : {std::pair{"Cs", &pe.cs}, std::pair{"Cm", &pe.cm},
-                                std::pair{"Cx", &pe.cx}, std::pair{"Cz", &pe.cz}})
-    if (!e->error && pe.meshes.size() > 1) std::cout << "    " << name << ": " << e->why << '\n';
-  if (pe.meshes.size() <= 1 && !pe.cs.why.empty()) std::cout << "    " << pe.cs.why << '\n';
+  if (!estimated) {
+    std::cout << "  discretization error not estimated (--no-estimate; without it each coefficient "
+                 "has its ±)\n";
+  } else {
+    std::cout << "  ± is the discretization error: " << pe.method << '\n';
+    for (const auto& [name, e] : {std::pair{"Cs", &pe.cs}, std::pair{"Cm", &pe.cm},
+                                  std::pair{"Cx", &pe.cx}, std::pair{"Cz", &pe.cz}})
+      if (!e->error && pe.meshes.size() > 1) std::cout << "    " << name << ": " << e->why << '\n';
+    if (pe.meshes.size() <= 1 && !pe.cs.why.empty()) std::cout << "    " << pe.cs.why << '\n';
+  }
   std::cout << '\n';
   std::printf("  force   [N]    %12s %12s %12s\n", format_significant(p.force.x(), 5).c_str(),
               format_significant(p.force.y(), 5).c_str(),

@@ -89,6 +89,21 @@ TEST(CmdPredict, HumanOutputHasUnitsAndVtkHasThePanelFields) {
   fs::remove_all(vtk.parent_path());
 }
 
+TEST(CmdPredict, NoEstimatePrintsTheValuesPlainAndSaysSoOnce) {
+  // Asked for no error, the coefficients are not "missing" one: the values alone, and the one
+  // line that says why there is no ±.
+  const CliRun r = tunnellab("predict " + kCsdl + " --panels 12x30 --height 4 --no-estimate");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.find("error missing"), std::string::npos) << r.out;
+  const std::string why = "has its ±";
+  ASSERT_NE(r.out.find(why), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("±"), r.out.find(why) + why.size() - std::string("±").size())
+      << r.out;  // the only ± is the one in that line
+  const auto first = r.out.find("not estimated (--no-estimate");
+  ASSERT_NE(first, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("not estimated (--no-estimate", first + 1), std::string::npos) << r.out;
+}
+
 TEST(CmdPredict, BadInputExitsTwoWithTheFieldAndWritesNothing) {
   const fs::path vtk = scratch("never.vtk");
   struct Case {
