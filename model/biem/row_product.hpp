@@ -9,9 +9,9 @@ namespace tl::model {
 
 // w = a v for a row-major a and a narrow v (the seven right-hand sides of a prediction): each
 // row of a read once, from memory, and dotted with every column of v, on the cores; the loop is
-// cloned for AVX2/FMA and chosen at run time. For so narrow a v the product is bound by reading
-// a, as OpenBLAS's dgemm is, which it replaces here: a small prediction need not load OpenBLAS
-// (6-7 ms) nor pay its first call (6-8 ms of page faults) for it.
+// cloned for AVX2/FMA and AVX-512 and chosen at run time. For so narrow a v the product is bound
+// by reading a, as OpenBLAS's dgemm is, which it replaces here: a small prediction need not load
+// OpenBLAS (6-7 ms) nor pay its first call (6-8 ms of page faults) for it.
 void multiply(const SystemMatrix& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w);
 
 }  // namespace tl::model
