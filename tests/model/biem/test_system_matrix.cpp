@@ -62,8 +62,9 @@ TEST(SystemMatrix, HoldsCopiesMovesAndAssignmentsAsARowMajorEigenMatrixWould) {
   EXPECT_EQ(sum.cwiseAbs().sum(), 0.0);
 }
 
-// The flags of the mapping that holds p, from /proc/self/smaps ("hg": advised for huge pages).
-std::string mapping_flags(const void* p) {
+// The line that starts with `field` in the /proc/self/smaps entry of the mapping that holds p
+// ("VmFlags:", whose "hg" means advised for huge pages; "AnonHugePages:"), "" if none.
+std::string smaps_line(const void* p, const std::string& field) {
   std::ifstream smaps("/proc/self/smaps");
   const auto at = reinterpret_cast<std::uintptr_t>(p);
   std::string line;
@@ -76,9 +77,17 @@ std::string mapping_flags(const void* p) {
       inside = at >= begin && at < end;
       continue;
     }
-    if (inside && line.rfind("VmFlags:", 0) == 0) return line;
+    if (inside && line.rfind(field, 0) == 0) return line;
   }
   return "";
+}
+
+std::string mapping_flags(const void* p) { return smaps_line(p, "VmFlags:"); }
+
+// The kB of huge pages in the mapping that holds p, −1 if not found.
+long huge_kb(const void* p) {
+  const std::string line = smaps_line(p, "AnonHugePages:");
+  return line.empty() ? -1 : std::stol(line.substr(line.find(':') + 1));
 }
 
 TEST(SystemMatrix, TheHeapIsAdvisedForHugePagesOnceAsked) {
@@ -91,25 +100,6 @@ TEST(SystemMatrix, TheHeapIsAdvisedForHugePagesOnceAsked) {
   const std::string flags = mapping_flags(block.data() + block.size() / 2);
   ASSERT_FALSE(flags.empty()) << "no mapping found for the block";
   EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
-}
-
-// The kB of huge pages in the mapping that holds p (smaps' AnonHugePages).
-long huge_kb(const void* p) {
-  std::ifstream smaps("/proc/self/smaps");
-  const auto at = reinterpret_cast<std::uintptr_t>(p);
-  std::string line;
-  bool inside = false;
-  while (std::getline(smaps, line)) {
-    unsigned long begin = 0, end = 0;
-    char dash = 0;
-    std::istringstream head(line);
-    if (head >> std::hex >> begin >> dash >> end && dash == '-') {
-      inside = at >= begin && at < end;
-      continue;
-    }
-    if (inside && line.rfind("AnonHugePages:", 0) == 0) return std::stol(line.substr(14));
-  }
-  return -1;
 }
 
 TEST(SystemMatrix, TheHeapGetsHugePagesWhereverItsTopLies) {
