@@ -162,7 +162,7 @@ void run_far_rows() {
   for (const FlatPanel& f : flat) moments.push_back(panel_multipole(f));
   const FarFieldPanels soa(flat, AssemblyOptions{}.far_field_ratio);
   const int n = mesh.size(), rows = 400;
-  std::vector<double> source(n), dipole(n);
+  std::vector<double> source(n), dipole(n), margin(n);
   double sink_pairs = 0.0, sink_rows = 0.0, worst = 0.0;
   for (int round = 0; round < 3; ++round) {
     auto t0 = Clock::now();
@@ -180,9 +180,9 @@ void run_far_rows() {
     t0 = Clock::now();
     for (int i = 0; i < rows; ++i) {
       const Eigen::Vector3d& p = mesh.panel(i * (n / rows)).centroid;
-      soa.row(p, source.data(), dipole.data());
+      soa.row(p, source.data(), dipole.data(), margin.data());
       for (int j = 0; j < n; ++j)
-        if (!soa.near(p, j)) sink_rows += source[j] + dipole[j];
+        if (margin[j] > 0.0) sink_rows += source[j] + dipole[j];
     }
     const double row_ns = 1e9 * seconds_since(t0) / (static_cast<double>(rows) * n);
     worst = std::max(worst, std::abs(sink_rows - sink_pairs) / std::abs(sink_pairs));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -30,12 +31,13 @@ struct PanelSet {
         far(use_far ? FarFieldPanels(flat, far_ratio) : FarFieldPanels()) {}
 
   // source[j], dipole[j] of every panel j at p: the far field for all of them in one vectorized
-  // pass, then the exact kernel for the near pairs (a few per row) in a second one.
-  void row(const Vector3d& p, double* source, double* dipole) const {
+  // pass, which also gives each pair's margin from the near distance, then the exact kernel for
+  // the near pairs (a few per row) in a second one. `margin`: n doubles of scratch.
+  void row(const Vector3d& p, double* source, double* dipole, double* margin) const {
     const auto n = static_cast<int>(panels->size());
-    if (use_far) far.row(p, source, dipole);
+    if (use_far) far.row(p, source, dipole, margin);
     for (int j = 0; j < n; ++j) {
-      if (use_far && !far.near(p, j)) continue;
+      if (use_far && margin[j] > 0.0) continue;
       const Influence c = influence(p, (*panels)[static_cast<std::size_t>(j)]);
       source[j] = c.source;
       dipole[j] = c.dipole;
@@ -55,8 +57,8 @@ struct Kernels {
 // One thread's rows: the full row and the kernels of each set of panels at one field point.
 struct RowScratch {
   Eigen::RowVectorXd matrix, source;
-  Eigen::VectorXd set_source, set_dipole;
-  explicit RowScratch(int n) : matrix(n), source(n), set_source(n), set_dipole(n) {}
+  Eigen::VectorXd set_source, set_dipole, margin;
+  explicit RowScratch(int n) : matrix(n), source(n), set_source(n), set_dipole(n), margin(n) {}
 };
 
 // One row of the full equations at field point p = centroid of panel i: matrix(j) = 2π δ_ij
@@ -67,7 +69,7 @@ void full_row(const Mesh& mesh, const Kernels& kernels, int i, BlockPart part, R
   s.matrix.setZero();
   s.source.setZero();
   if (part != BlockPart::images) {
-    kernels.body.row(p, s.set_source.data(), s.set_dipole.data());
+    kernels.body.row(p, s.set_source.data(), s.set_dipole.data(), s.margin.data());
     // The collocation point lies on its own panel: principal value of the dipole is 0.
     s.set_dipole(i) = 0.0;
     s.matrix -= s.set_dipole.transpose();
@@ -75,7 +77,7 @@ void full_row(const Mesh& mesh, const Kernels& kernels, int i, BlockPart part, R
     s.matrix(i) += 2.0 * std::numbers::pi;
   }
   if (part != BlockPart::body && kernels.image) {
-    kernels.image->row(p, s.set_source.data(), s.set_dipole.data());
+    kernels.image->row(p, s.set_source.data(), s.set_dipole.data(), s.margin.data());
     s.matrix -= s.set_dipole.transpose();
     s.source += s.set_source.transpose();
   }
@@ -107,6 +109,25 @@ BieSystem assemble(const Mesh& mesh, const WallImages& images, const Eigen::Matr
 
 namespace {
 
+// A full row folded onto the even and the odd unknowns, ring by ring. detect_mirror_symmetry's
+// map pairs panel l of ring k with nt − 1 − l and numbers the unknowns in panel order: ring k's
+// even unknowns are k ⌈nt/2⌉ + l and its odd ones k ⌊nt/2⌋ + l, for l < nt/2 (plus the even one
+// of the panel on y = 0 when nt is odd). A short loop per ring that the compiler vectorizes;
+// the map's index arrays, followed panel by panel, were scattered adds as costly as the kernels.
+void fold_row(const double* row, int nt, int nx, double* even, double* odd) {
+  const int he = (nt + 1) / 2, ho = nt / 2;
+  for (int k = 0; k < nx; ++k) {
+    const double* r = row + static_cast<std::ptrdiff_t>(k) * nt;
+    double* e = even + static_cast<std::ptrdiff_t>(k) * he;
+    double* o = odd + static_cast<std::ptrdiff_t>(k) * ho;
+    for (int l = 0; l < ho; ++l) {
+      e[l] = r[l] + r[nt - 1 - l];
+      o[l] = r[l] - r[nt - 1 - l];
+    }
+    if (he > ho) e[ho] = r[ho];
+  }
+}
+
 // The representatives' rows of the full equations, each folded onto the even and the odd
 // unknowns (the mirrored rows are the same numbers permuted, so only these are computed), and
 // handed to `use(r, even matrix row, even source row, o, odd matrix row, odd source row)`: o is
@@ -115,9 +136,11 @@ namespace {
 template <typename Use>
 void fold_rows(const Mesh& mesh, const WallImages& images, const MirrorMap& map, BlockPart part,
                const AssemblyOptions& options, Use&& use) {
-  const int n = mesh.size();
+  const int n = mesh.size(), nt = mesh.nt(), nx = mesh.nx();
   const auto ne = static_cast<int>(map.even_panels.size());
   const auto no = static_cast<int>(map.odd_panels.size());
+  if (ne != ((nt + 1) / 2) * nx || no != (nt / 2) * nx)
+    throw std::logic_error("fold_rows: the mirror map is not detect_mirror_symmetry's layout");
   const Kernels kernels(mesh, images, options.far_field_ratio);
   const double sets = part == BlockPart::all && !images.empty() ? 2.0 : 1.0;
 #pragma omp parallel num_threads(threads_for(sets * ne * n))
@@ -130,23 +153,9 @@ void fold_rows(const Mesh& mesh, const WallImages& images, const MirrorMap& map,
     for (int r = 0; r < ne; ++r) {
       const int i = map.even_panels[static_cast<std::size_t>(r)];
       full_row(mesh, kernels, i, part, row);
-      even_matrix.setZero();
-      even_source.setZero();
-      for (int j = 0; j < n; ++j) {
-        even_matrix(map.even_of[j]) += matrix_row(j);
-        even_source(map.even_of[j]) += source_row(j);
-      }
-      const int o = map.odd_of[i];
-      if (o >= 0) {
-        odd_matrix.setZero();
-        odd_source.setZero();
-        for (int j = 0; j < n; ++j) {
-          if (map.odd_of[j] < 0) continue;
-          odd_matrix(map.odd_of[j]) += map.odd_sign[j] * matrix_row(j);
-          odd_source(map.odd_of[j]) += map.odd_sign[j] * source_row(j);
-        }
-      }
-      use(r, even_matrix, even_source, o, odd_matrix, odd_source);
+      fold_row(matrix_row.data(), nt, nx, even_matrix.data(), odd_matrix.data());
+      fold_row(source_row.data(), nt, nx, even_source.data(), odd_source.data());
+      use(r, even_matrix, even_source, map.odd_of[i], odd_matrix, odd_source);
     }
   }
 }

@@ -21,18 +21,20 @@ namespace {
 #endif
 
 struct Arrays {
-  const double *cx, *cy, *cz, *nx, *ny, *nz, *area, *trace, *jxx, *jxy, *jxz, *jyy, *jyz, *jzz;
+  const double *cx, *cy, *cz, *nx, *ny, *nz, *area, *trace, *jxx, *jxy, *jxz, *jyy, *jyz, *jzz,
+      *near_distance2;
 };
 
 // influence_far()'s formula over all panels; see influence.hpp for the expansion.
 TL_FAR_FIELD_CLONES
 void far_row(double px, double py, double pz, const Arrays& a, int n, double* __restrict source,
-             double* __restrict dipole) {
+             double* __restrict dipole, double* __restrict margin) {
   for (int j = 0; j < n; ++j) {
     const double rx = px - a.cx[j], ry = py - a.cy[j], rz = pz - a.cz[j];
     // d = 0 (the panel's own centroid) gives infinities here; such a pair is always near and
     // replaced by the caller, and a branch would stop the vectorization.
     const double d2 = rx * rx + ry * ry + rz * rz;
+    margin[j] = d2 - a.near_distance2[j];
     const double inv_d = 1.0 / std::sqrt(d2);
     const double inv_d2 = inv_d * inv_d;
     const double inv_d3 = inv_d * inv_d2;
@@ -73,11 +75,12 @@ FarFieldPanels::FarFieldPanels(const std::vector<FlatPanel>& panels, double rati
   }
 }
 
-void FarFieldPanels::row(const Eigen::Vector3d& p, double* source, double* dipole) const {
-  const Arrays a{cx_.data(),    cy_.data(),  cz_.data(),  nx_.data(),  ny_.data(),
-                 nz_.data(),    area_.data(), trace_.data(), jxx_.data(), jxy_.data(),
-                 jxz_.data(),   jyy_.data(), jyz_.data(), jzz_.data()};
-  far_row(p.x(), p.y(), p.z(), a, size(), source, dipole);
+void FarFieldPanels::row(const Eigen::Vector3d& p, double* source, double* dipole,
+                         double* margin) const {
+  const Arrays a{cx_.data(),  cy_.data(),   cz_.data(),    nx_.data(),  ny_.data(),
+                 nz_.data(),  area_.data(), trace_.data(), jxx_.data(), jxy_.data(),
+                 jxz_.data(), jyy_.data(),  jyz_.data(),   jzz_.data(), near_distance2_.data()};
+  far_row(p.x(), p.y(), p.z(), a, size(), source, dipole, margin);
 }
 
 }  // namespace tl::model

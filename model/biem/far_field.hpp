@@ -23,7 +23,9 @@ class FarFieldPanels {
   // rounding (the same formula, in another order of operations). Every j, near or not: the
   // caller replaces the near ones (near()), whose values here are meaningless (infinite
   // at the panel's own centroid).
-  void row(const Eigen::Vector3d& p, double* source, double* dipole) const;
+  // margin[j] = d² − (ratio · radius_j)²: ≤ 0 exactly where near(p, j) holds (the same
+  // arithmetic), so that the caller finds the near pairs in one pass over one array.
+  void row(const Eigen::Vector3d& p, double* source, double* dipole, double* margin) const;
 
   // Whether the pair (p, panel j) is near (the exact kernel's), the one test every caller uses.
   bool near(const Eigen::Vector3d& p, int j) const {

@@ -104,16 +104,17 @@ TEST(FarField, VectorizedRowEqualsThePanelByPanelExpansion) {
   for (const std::vector<FlatPanel>* set : {&mesh.flat_panels(), &images.panels()}) {
     const FarFieldPanels soa(*set, ratio);
     ASSERT_EQ(soa.size(), static_cast<int>(set->size()));
-    std::vector<double> source(set->size()), dipole(set->size());
+    std::vector<double> source(set->size()), dipole(set->size()), margin(set->size());
     int far_pairs = 0, near_pairs = 0;
     for (int i = 0; i < mesh.size(); i += 7) {
       for (const Eigen::Vector3d& p :
            {mesh.panel(i).centroid, Eigen::Vector3d(mesh.panel(i).centroid * 1.7)}) {
-        soa.row(p, source.data(), dipole.data());
+        soa.row(p, source.data(), dipole.data(), margin.data());
         for (std::size_t j = 0; j < set->size(); ++j) {
           const FlatPanel& f = (*set)[j];
           const bool near = (p - f.centroid).norm() <= ratio * f.radius;
           ASSERT_EQ(soa.near(p, static_cast<int>(j)), near) << "panel " << j;
+          ASSERT_EQ(margin[j] <= 0.0, near) << "panel " << j;  // the row's margin says the same
           if (near) {
             ++near_pairs;
             continue;
