@@ -9,13 +9,14 @@ namespace tl::model {
 namespace {
 
 // The build is baseline x86-64 (it must run on any x86-64); the clones for x86-64-v4 (AVX-512)
-// and x86-64-v3 (AVX2, FMA) are chosen by the loader on machines that have them: four pairs per
-// instruction instead of two. v4 (GCC keeps 256-bit vectors, with 32 registers and masks): the
-// row 9.1-9.3 ns per pair against v3's 9.9-12.3 on the Zen 5 development VM (bench_biem).
+// and x86-64-v3 (AVX2, FMA) are chosen by the loader on machines that have them: eight or four
+// pairs per instruction instead of two. v4 against v3 on the Zen 5 development VM, bench_biem's
+// far-field row (with the near test) during a build: 9.1-9.3 against 9.9-12.3 ns per pair.
 // This file is compiled with -fno-math-errno (model/CMakeLists.txt): otherwise sqrt keeps a
 // scalar errno path and the loop is not vectorized.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define TL_FAR_FIELD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define TL_FAR_FIELD_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define TL_FAR_FIELD_CLONES
 #endif

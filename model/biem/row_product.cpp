@@ -13,7 +13,8 @@ namespace {
 // As far_field.cpp: the build is baseline x86-64, the loader picks the x86-64-v4 or v3 clone
 // where the CPU has AVX-512 or AVX2 and FMA.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define TL_PRODUCT_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define TL_PRODUCT_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define TL_PRODUCT_CLONES
 #endif

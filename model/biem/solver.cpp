@@ -108,8 +108,6 @@ SolveResult DenseLuSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b
   return out;
 }
 
-constexpr double kNoiseColumn = 1e-13;
-
 // Restarted GMRES (modified Gram–Schmidt, Givens rotations) run for all right-hand sides at once:
 // each column has its own Krylov basis, but the product with A of all their newest vectors is
 // one matrix–matrix product, which reads A once per iteration instead of once per column.
@@ -129,9 +127,10 @@ SolveResult GmresSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) 
   // of a mirrored mesh, a body of revolution's roll: 1e-16 of the others), not a problem of its
   // own: it is answered by x = 0, its residual measured against the largest column. Iterated to
   // 1e-10 of itself, such noise kept every column active and set the iteration count.
+  constexpr double noise_column = 1e-13;
   const double largest = b_norm.size() > 0 ? b_norm.maxCoeff() : 0.0;
   auto reference_norm = [&](Eigen::Index c) {
-    return b_norm(c) > kNoiseColumn * largest ? b_norm(c) : largest;
+    return b_norm(c) > noise_column * largest ? b_norm(c) : largest;
   };
   Eigen::MatrixXd residual = b;
   std::vector<Eigen::MatrixXd> basis(static_cast<std::size_t>(m));  // n x (restart + 1) each
