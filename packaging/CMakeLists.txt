@@ -54,7 +54,18 @@ if(TL_HELP2MAN AND TL_BUILD_GUI)
             $<TARGET_FILE:tunnellab-gui> ${man_dir}
     DEPENDS tunnellab tunnellab-gui man_pages.sh tunnellab.bash-completion
     COMMENT "Writing the manual pages from --help (help2man)")
-  add_custom_target(tl_man_pages ALL DEPENDS ${man_dir}/tunnellab.1.gz)
+  set(man_outputs ${man_dir}/tunnellab.1.gz)
+  if(TARGET tunnellab-mpi)
+    # Written by hand: it is not run by hand, and its --help is tunnellab's (the page says so).
+    set(mpi_page ${CMAKE_CURRENT_BINARY_DIR}/man-mpi/tunnellab-mpi.1.gz)
+    add_custom_command(OUTPUT ${mpi_page}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man-mpi
+      COMMAND gzip -9nc ${CMAKE_CURRENT_SOURCE_DIR}/tunnellab-mpi.1 > ${mpi_page}
+      DEPENDS tunnellab-mpi.1)
+    list(APPEND man_outputs ${mpi_page})
+    install(FILES ${mpi_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  endif()
+  add_custom_target(tl_man_pages ALL DEPENDS ${man_outputs})
   install(DIRECTORY ${man_dir}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 else()
   message(STATUS "No manual pages: they need help2man (./run setup) and the GUI's --help")

@@ -85,6 +85,11 @@ check_manual_pages() {
   for name in tunnellab tunnellab-gui; do
     zgrep -q "^\.TH ${name^^} \"1\"" "$man/$name.1.gz" || fail "no manual page $name(1)"
   done
+  # Every installed program has its page (tunnellab-mpi's is written by hand: packaging/).
+  for name in "$prefix"/bin/*; do
+    name=$(basename "$name")
+    zgrep -q "^\.TH ${name^^} " "$man/$name.1.gz" || fail "no manual page $name(1)"
+  done
   # The list of commands, read as the installed completion (sourced above) reads it.
   "$prefix/bin/tunnellab" --help | _tunnellab_subcommands > commands.txt
   [ "$(wc -l < commands.txt)" -ge 10 ] || fail "tunnellab --help lists fewer than 10 commands"
