@@ -31,6 +31,7 @@
 #include "tests/model/reference/lamb.hpp"
 #include "tests/model/reference/sphere_wall.hpp"
 #include "tests/model/reference/spheroid_values.hpp"
+#include "tests/model/geometry_test_util.hpp"
 
 namespace {
 
@@ -44,12 +45,8 @@ constexpr double kCsdlCs = 0.14916;  // ± 0.00002
 const Vector3d kCentre(0.5, 0.0, 0.0);
 
 Vehicle sphere(int n, std::optional<double> gap_over_d) {
-  Vehicle v;
+  Vehicle v = testing::spheroid(2 * kRadius, 2 * kRadius, n, n);  // pivot at the centre, kCentre
   v.name = "sphere";
-  v.shape = Spheroid{2 * kRadius, 2 * kRadius};
-  v.pivot = kCentre;
-  v.nt = n;
-  v.nx = n;
   v.placement.gap_over_d = gap_over_d;
   return v;
 }

@@ -27,6 +27,7 @@
 #include "model/prediction/prediction.hpp"
 #include "model/prediction/sweep.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
+#include "tests/model/geometry_test_util.hpp"
 
 namespace {
 
@@ -44,12 +45,8 @@ double peak_rss_gb() {
 }
 
 Vehicle sphere(int n, bool wall) {
-  Vehicle v;
+  Vehicle v = testing::spheroid(1.0, 1.0, n, n);  // pivot at the centre
   v.name = "sphere";
-  v.shape = Spheroid{1.0, 1.0};
-  v.pivot = Eigen::Vector3d(0.5, 0.0, 0.0);
-  v.nt = n;
-  v.nx = n;
   if (wall) v.placement.gap_over_d = 0.1;
   return v;
 }

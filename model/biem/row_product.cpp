@@ -90,15 +90,19 @@ void product_rows(const double* a, long n_cols, const double* v, long v_rows, lo
 
 }  // namespace
 
+double product_work(const SystemMatrix& a, const Eigen::MatrixXd& v) {
+  return static_cast<double>(a.rows()) * static_cast<double>(a.cols()) *
+         static_cast<double>(v.cols()) / 300.0;
+}
+
 void multiply(const SystemMatrix& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w) {
   const long n = a.rows(), k = a.cols(), m = v.cols();
   w.resize(n, m);
   const double* pa = a.data();
   const double* pv = v.data();
   double* pw = w.data();
-  // Whole blocks of rows per thread, each reading its own part of a once; a multiply-add is
-  // about a three-hundredth of threads_for's 100 ns unit.
-  const int threads = threads_for(static_cast<double>(n) * static_cast<double>(k) * m / 300.0);
+  // Whole blocks of rows per thread, each reading its own part of a once.
+  const int threads = threads_for(product_work(a, v));
 #pragma omp parallel num_threads(threads)
   {
 #ifdef _OPENMP

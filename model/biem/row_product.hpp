@@ -14,4 +14,8 @@ namespace tl::model {
 // OpenBLAS (6-7 ms) nor pay its first call (6-8 ms of page faults) for it.
 void multiply(const SystemMatrix& a, const Eigen::MatrixXd& v, Eigen::MatrixXd& w);
 
+// The work of one such product in threads_for's units (~100 ns): a multiply-add is about a
+// three-hundredth of one.
+double product_work(const SystemMatrix& a, const Eigen::MatrixXd& v);
+
 }  // namespace tl::model

@@ -129,16 +129,14 @@ SolveResult GmresSolver::solve(const SystemMatrix& a, const Eigen::MatrixXd& b) 
   // 1e-10 of itself, such noise kept every column active and set the iteration count.
   constexpr double noise_column = 1e-13;
   const double largest = b_norm.size() > 0 ? b_norm.maxCoeff() : 0.0;
-  auto reference_norm = [&](Eigen::Index c) {
-    return b_norm(c) > noise_column * largest ? b_norm(c) : largest;
-  };
+  const Eigen::VectorXd reference =
+      (b_norm.array() > noise_column * largest).select(b_norm, largest);
   Eigen::MatrixXd residual = b;
   std::vector<Eigen::MatrixXd> basis(static_cast<std::size_t>(m));  // n x (restart + 1) each
   std::vector<Eigen::MatrixXd> hess(static_cast<std::size_t>(m));   // (restart + 1) x restart
   std::vector<Eigen::VectorXd> g(static_cast<std::size_t>(m)), cs(g), sn(g);
   auto relative = [&](Eigen::Index c, double r) {
-    const double ref = reference_norm(c);
-    return ref > 0.0 ? r / ref : r;
+    return reference(c) > 0.0 ? r / reference(c) : r;
   };
   int done_iterations = 0;
   double worst = 0.0;
@@ -238,11 +236,10 @@ HalfSolutions solve_side_by_side(const LinearSolver& solver, const SystemMatrix&
                                  const Eigen::MatrixXd& odd_b) {
   HalfSolutions out;
   std::exception_ptr failed[2];
-  // Both halves together must be worth a second thread (threads_for's 100 ns units, as
-  // multiply() counts a multiply-add); inside the team, threads_for gives each one thread.
-  const double work = static_cast<double>(even_a.size()) * static_cast<double>(even_b.cols()) +
-                      static_cast<double>(odd_a.size()) * static_cast<double>(odd_b.cols());
-  const int threads = std::min(2, threads_for(work / 300.0));
+  // Both halves' products together must be worth a second thread; inside the team,
+  // threads_for gives each one thread.
+  const int threads =
+      std::min(2, threads_for(product_work(even_a, even_b) + product_work(odd_a, odd_b)));
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
   for (int half = 0; half < 2; ++half) {
     try {

@@ -13,6 +13,7 @@
 #include "model/io/vehicle_file.hpp"
 #include "model/prediction/prediction.hpp"
 #include "model/prediction/vehicle_prediction.hpp"
+#include "tests/model/geometry_test_util.hpp"
 
 namespace tl::model {
 namespace {
@@ -51,12 +52,8 @@ Vehicle csdl(double gap_over_d, double pitch_deg) {
 }
 
 Vehicle sphere(int n, double gap_over_d) {
-  Vehicle v;
+  Vehicle v = testing::spheroid(1.0, 1.0, n, n);  // pivot at the centre
   v.name = "sphere";
-  v.shape = Spheroid{1.0, 1.0};
-  v.pivot = Eigen::Vector3d(0.5, 0.0, 0.0);
-  v.nt = n;
-  v.nx = n;
   v.placement.gap_over_d = gap_over_d;
   return v;
 }

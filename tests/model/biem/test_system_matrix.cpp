@@ -6,8 +6,8 @@
 #include <Eigen/Dense>
 #include <cstdint>
 #include <cstdlib>
-#include <malloc.h>
 #include <fstream>
+#include <malloc.h>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -122,7 +122,8 @@ TEST(SystemMatrix, TheHeapGetsHugePagesWhereverItsTopLies) {
   // The first block after the call starts the first advised 2 MB page; touched (the vector
   // zeroes it), that page is huge: 2048 kB in the heap, against 0 when it took small pages.
   std::vector<char> block(std::size_t{1} << 20);
-  EXPECT_GE(huge_kb(block.data()), 2048) << "before the filler, the top was " << gap << " bytes below a 2 MB boundary";
+  EXPECT_GE(huge_kb(block.data()), 2048)
+      << "before the filler, the top was " << gap << " bytes below a 2 MB boundary";
   std::free(mark);
 }
 

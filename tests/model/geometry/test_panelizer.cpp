@@ -263,6 +263,8 @@ TEST(Panelizer, SurfaceCornerGridLiesOnTheSectionsAtTheStationsAndAngles) {
         continue;
       }
       const double angle = phi[l == v.nt ? 0 : l];
+      // The same products of numbers below 4, computed again: equal but for a few roundings
+      // (~1e-16 each); 1e-14 is far below any misplaced station or angle (~1e-2 here).
       EXPECT_NEAR(c.y(), b * std::sin(angle), 1e-14);
       EXPECT_NEAR(c.z(), a * std::cos(angle), 1e-14);
     }
